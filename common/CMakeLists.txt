@@ -1,0 +1,8 @@
+# Shared code, once: configuration, geometry and calibration, statistics, DDS helpers, the scenario
+# world model every simulated sensor draws from.
+add_subdirectory(config)
+add_subdirectory(app)
+add_subdirectory(geometry)
+add_subdirectory(stats)
+add_subdirectory(dds)
+add_subdirectory(scenario)

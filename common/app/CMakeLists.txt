@@ -1,0 +1,1 @@
+mmeloc_add_library(NAME app SOURCES src/main.cpp PUBLIC_LINK mmeloc::config)

@@ -1,0 +1,124 @@
+#pragma once
+// ServiceHealth at a fixed period (1 Hz by default) from counters the service registers: traffic
+// per input and output topic, queue depth, errors and skips, service-specific counters, and the
+// process's CPU and memory. Publishes on topics::kHealth with the `health` profile (reliable,
+// transient local, keyed by service + instance, so a late monitor gets every instance's last
+// report).
+//
+//   HealthPublisher health(participant, {.service = "tracker", .pad_id = "A"}, pad_partition("A"));
+//   health.add_input(events_reader);
+//   health.add_output(measurement_writer);
+//   health.start();
+//   health.set_status(msg::HEALTH_OK, "tracking");
+//
+// Registered sources are called on the publisher's thread and must outlive it: declare the
+// HealthPublisher after the readers and writers it watches, so that it is destroyed first.
+
+#include <mmeloc/msg/ServiceHealth.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <mmeloc/dds/participant.hpp>
+#include <mmeloc/stats/stats.hpp>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+namespace mmeloc::dds {
+
+struct HealthConfig {
+  std::string service;  ///< service name, e.g. "tracker"
+  std::string pad_id;   ///< pad the instance serves; services of all pads use "airport"
+  std::string
+      instance;  ///< name within the pad; empty = service. Published as "<pad_id>/<instance>"
+  std::chrono::nanoseconds period = std::chrono::seconds(1);  ///< [ns] report period
+};
+
+/// Cumulative traffic of one topic as its source reports it.
+struct FlowCounts {
+  std::uint64_t count = 0;  ///< samples since start
+  std::uint64_t drops = 0;  ///< samples lost, rejected or failed since start
+};
+
+class HealthPublisher {
+ public:
+  /// Creates the health writer in `partition`. Throws DdsError like Participant::make_writer.
+  HealthPublisher(Participant& participant, HealthConfig config, std::string_view partition);
+  /// Stops (see stop()).
+  ~HealthPublisher();
+  HealthPublisher(const HealthPublisher&) = delete;
+  HealthPublisher& operator=(const HealthPublisher&) = delete;
+
+  void add_input(std::string topic, std::function<FlowCounts()> source);
+  void add_output(std::string topic, std::function<FlowCounts()> source);
+  /// A reader as input: count = received, drops = lost + rejected.
+  template <class T>
+  void add_input(const Reader<T>& reader) {
+    add_input(reader.topic(), [&reader] {
+      const ReaderCounters c = reader.counters();
+      return FlowCounts{c.received, c.lost + c.rejected};
+    });
+  }
+  /// A writer as output: count = published, drops = failed.
+  template <class T>
+  void add_output(const Writer<T>& writer) {
+    add_output(writer.topic(), [&writer] {
+      const WriterCounters c = writer.counters();
+      return FlowCounts{c.published, c.failed};
+    });
+  }
+  /// A service-specific counter, reported by name.
+  void add_counter(std::string name, std::function<std::uint64_t()> source);
+  /// Samples waiting in the service's own queue.
+  void set_queue_depth_source(std::function<std::uint32_t()> source);
+
+  void count_error(std::uint64_t n = 1);
+  void count_skip(std::uint64_t n = 1);
+  /// Level and short message of the following reports (HEALTH_STARTING until first set).
+  void set_status(msg::HealthLevel level, std::string message);
+
+  /// Publishes a first report now and then one per period on the publisher's own thread.
+  void start();
+  /// Stops the thread and publishes a last report with HEALTH_STOPPING, waiting (bounded) for
+  /// reliable readers to acknowledge it. Idempotent.
+  void stop();
+
+  std::uint64_t reports_published() const;
+  const Writer<msg::ServiceHealth>& writer() const { return writer_; }
+
+ private:
+  struct Flow {
+    std::string topic;
+    std::function<FlowCounts()> source;
+    std::uint64_t last_count = 0;
+  };
+  void run();
+  void publish_report(std::int64_t now_ns);
+
+  HealthConfig config_;
+  Writer<msg::ServiceHealth> writer_;
+  const std::int64_t start_ns_;
+  mutable std::mutex mutex_;  // guards everything below
+  std::condition_variable stop_cv_;
+  bool stop_requested_ = false;
+  bool started_ = false;
+  bool stopped_ = false;
+  std::vector<Flow> inputs_;
+  std::vector<Flow> outputs_;
+  std::vector<std::pair<std::string, std::function<std::uint64_t()>>> counters_;
+  std::function<std::uint32_t()> queue_depth_;
+  std::uint64_t errors_ = 0;
+  std::uint64_t skips_ = 0;
+  msg::HealthLevel level_ = msg::HEALTH_STARTING;
+  std::string message_;
+  std::uint64_t seq_ = 0;
+  std::int64_t last_report_ns_ = 0;
+  stats::CpuLoadMeter cpu_;
+  std::thread thread_;
+};
+
+}  // namespace mmeloc::dds

@@ -1,0 +1,187 @@
+#include <mmeloc/msg/ServiceHealthPubSubTypes.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <mmeloc/dds/health_publisher.hpp>
+#include <mmeloc/dds/profiles.hpp>
+#include <mmeloc/dds/topics.hpp>
+
+namespace mmeloc::dds {
+
+namespace {
+
+constexpr std::size_t kMaxFlows = 32;      // ServiceHealth.inputs / outputs bound
+constexpr std::size_t kMaxCounters = 32;   // ServiceHealth.counters bound
+constexpr std::size_t kMaxMessage = 128;   // ServiceHealth.message bound
+constexpr std::size_t kMaxTopicName = 64;  // TopicRate.topic bound
+const eprosima::fastrtps::Duration_t kFinalAckTimeout{0, 500'000'000};  // [s, ns]
+
+std::string bounded(std::string text, std::size_t max) {
+  if (text.size() > max) {
+    text.resize(max);
+  }
+  return text;
+}
+
+}  // namespace
+
+HealthPublisher::HealthPublisher(Participant& participant, HealthConfig config,
+                                 std::string_view partition)
+    : config_(std::move(config)),
+      writer_(participant.make_writer<msg::ServiceHealthPubSubType>(topics::kHealth,
+                                                                    profiles::kHealth, partition)),
+      start_ns_(stats::monotonic_ns()),
+      cpu_(start_ns_) {
+  if (config_.instance.empty()) {
+    config_.instance = config_.service;
+  }
+  if (config_.period <= std::chrono::nanoseconds::zero()) {
+    throw std::invalid_argument("HealthPublisher: period must be positive");
+  }
+}
+
+HealthPublisher::~HealthPublisher() { stop(); }
+
+void HealthPublisher::add_input(std::string topic, std::function<FlowCounts()> source) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (inputs_.size() < kMaxFlows) {
+    inputs_.push_back({bounded(std::move(topic), kMaxTopicName), std::move(source), 0});
+  }
+}
+
+void HealthPublisher::add_output(std::string topic, std::function<FlowCounts()> source) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (outputs_.size() < kMaxFlows) {
+    outputs_.push_back({bounded(std::move(topic), kMaxTopicName), std::move(source), 0});
+  }
+}
+
+void HealthPublisher::add_counter(std::string name, std::function<std::uint64_t()> source) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (counters_.size() < kMaxCounters) {
+    counters_.emplace_back(bounded(std::move(name), kMaxTopicName), std::move(source));
+  }
+}
+
+void HealthPublisher::set_queue_depth_source(std::function<std::uint32_t()> source) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  queue_depth_ = std::move(source);
+}
+
+void HealthPublisher::count_error(std::uint64_t n) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  errors_ += n;
+}
+
+void HealthPublisher::count_skip(std::uint64_t n) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  skips_ += n;
+}
+
+void HealthPublisher::set_status(msg::HealthLevel level, std::string message) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  level_ = level;
+  message_ = bounded(std::move(message), kMaxMessage);
+}
+
+std::uint64_t HealthPublisher::reports_published() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return seq_;
+}
+
+void HealthPublisher::start() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (started_) {
+    return;
+  }
+  started_ = true;
+  thread_ = std::thread([this] { run(); });
+}
+
+void HealthPublisher::stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stopped_) {
+      return;
+    }
+    stopped_ = true;
+    stop_requested_ = true;
+  }
+  stop_cv_.notify_all();
+  if (thread_.joinable()) {
+    thread_.join();
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  level_ = msg::HEALTH_STOPPING;
+  publish_report(stats::monotonic_ns());
+  writer_.native()->wait_for_acknowledgments(kFinalAckTimeout);
+}
+
+void HealthPublisher::run() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  auto next = std::chrono::steady_clock::now();
+  while (!stop_requested_) {
+    publish_report(stats::monotonic_ns());
+    next += config_.period;
+    const auto now = std::chrono::steady_clock::now();
+    if (next < now) {
+      next = now + config_.period;  // fell behind (suspended?): restart the schedule, no burst
+    }
+    stop_cv_.wait_until(lock, next, [&] { return stop_requested_; });
+  }
+}
+
+void HealthPublisher::publish_report(std::int64_t now_ns) {
+  msg::ServiceHealth report;
+  auto& header = report.header();
+  header.pad_id(bounded(config_.pad_id, msg::PAD_ID_MAX_LENGTH));
+  header.stamp_ns(now_ns);
+  header.seq(seq_);
+  report.service(bounded(config_.service, 32));
+  report.instance(bounded(config_.pad_id + "/" + config_.instance, 64));
+
+  const double dt_s =
+      last_report_ns_ > 0 ? static_cast<double>(now_ns - last_report_ns_) * 1e-9 : 0.0;
+  auto fill = [&](std::vector<Flow>& flows, std::vector<msg::TopicRate>& out) {
+    out.reserve(flows.size());
+    for (Flow& flow : flows) {
+      const FlowCounts counts = flow.source();
+      msg::TopicRate rate;
+      rate.topic(flow.topic);
+      rate.count(counts.count);
+      rate.drops(counts.drops);
+      const std::uint64_t delta =
+          counts.count >= flow.last_count ? counts.count - flow.last_count : 0;
+      rate.rate_hz(dt_s > 0.0 ? static_cast<double>(delta) / dt_s : 0.0);
+      flow.last_count = counts.count;
+      out.push_back(std::move(rate));
+    }
+  };
+  fill(inputs_, report.inputs());
+  fill(outputs_, report.outputs());
+  last_report_ns_ = now_ns;
+
+  report.queue_depth(queue_depth_ ? queue_depth_() : 0);
+  report.cpu_cores(static_cast<float>(cpu_.sample(now_ns)));
+  const stats::ProcessUsage usage = stats::read_process_usage();
+  report.rss_bytes(usage.rss_bytes);
+  report.peak_rss_bytes(usage.peak_rss_bytes);
+  report.uptime_ns(now_ns - start_ns_);
+  report.level(level_);
+  report.message(message_);
+  report.errors_total(errors_);
+  report.skips_total(skips_);
+  for (const auto& [name, source] : counters_) {
+    msg::NamedCounter counter;
+    counter.name(name);
+    counter.value(source());
+    report.counters().push_back(std::move(counter));
+  }
+  if (writer_.publish(report)) {
+    ++seq_;
+  } else {
+    spdlog::warn("health: cannot publish report {} of {}", seq_, report.instance());
+  }
+}
+
+}  // namespace mmeloc::dds

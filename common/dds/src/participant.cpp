@@ -1,0 +1,441 @@
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <map>
+#include <mmeloc/dds/participant.hpp>
+#include <system_error>
+
+namespace mmeloc::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+std::filesystem::path shipped_qos_file() { return MMELOC_SHIPPED_QOS_FILE; }
+
+namespace {
+
+constexpr int kMaxDomainId = 232;  // highest id the RTPS port mapping allows with default ports
+
+const char* policy_name(fdds::QosPolicyId_t id) {
+  switch (id) {
+    case fdds::DURABILITY_QOS_POLICY_ID:
+      return "durability";
+    case fdds::DEADLINE_QOS_POLICY_ID:
+      return "deadline";
+    case fdds::LIVELINESS_QOS_POLICY_ID:
+      return "liveliness";
+    case fdds::RELIABILITY_QOS_POLICY_ID:
+      return "reliability";
+    case fdds::OWNERSHIP_QOS_POLICY_ID:
+      return "ownership";
+    case fdds::DESTINATIONORDER_QOS_POLICY_ID:
+      return "destination order";
+    case fdds::PRESENTATION_QOS_POLICY_ID:
+      return "presentation";
+    case fdds::DATAREPRESENTATION_QOS_POLICY_ID:
+      return "data representation";
+    default:
+      return "other";
+  }
+}
+
+std::chrono::nanoseconds clamp_timeout(std::chrono::nanoseconds timeout) {
+  return std::max(timeout, std::chrono::nanoseconds::zero());
+}
+
+}  // namespace
+
+namespace detail {
+
+/// The DDS participant and the entities shared by all writers and readers of a process.
+class ParticipantCore {
+ public:
+  explicit ParticipantCore(const ParticipantConfig& config) : domain_id_(config.domain_id) {
+    auto* factory = fdds::DomainParticipantFactory::get_instance();
+    // Loading a file a second time is a no-op in the profile manager, so one call per participant
+    // is cheap and keeps the file an explicit input of every process.
+    Participant::load_profiles(config.qos_file);
+    if (config.domain_id < 0 || config.domain_id > kMaxDomainId) {
+      throw DdsError("DDS domain id out of range 0.." + std::to_string(kMaxDomainId) + ": " +
+                     std::to_string(config.domain_id));
+    }
+    fdds::DomainParticipantQos qos;
+    if (factory->get_participant_qos_from_profile(config.profile, qos) !=
+        ReturnCode_t::RETCODE_OK) {
+      throw DdsError("participant profile '" + config.profile + "' not found in " +
+                     config.qos_file.string());
+    }
+    if (!config.name.empty()) {
+      qos.name(config.name);  // identity, not QoS: shown by discovery tools and the monitor
+    }
+    participant_ =
+        factory->create_participant(static_cast<fdds::DomainId_t>(config.domain_id), qos);
+    if (participant_ == nullptr) {
+      throw DdsError("cannot create DDS participant with profile '" + config.profile +
+                     "' in domain " + std::to_string(config.domain_id));
+    }
+    spdlog::debug("dds: participant '{}' profile '{}' domain {}", config.name, config.profile,
+                  config.domain_id);
+  }
+
+  ~ParticipantCore() {
+    // Writers and readers hold this core, so only topics, publishers and subscribers are left.
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+
+  ParticipantCore(const ParticipantCore&) = delete;
+  ParticipantCore& operator=(const ParticipantCore&) = delete;
+
+  fdds::DataWriter* create_writer(std::string_view topic_name,
+                                  const std::function<fdds::TypeSupport()>& type,
+                                  std::string_view profile, std::string_view partition,
+                                  fdds::DataWriterListener* listener) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    fdds::Topic* topic = find_or_create_topic(topic_name, type);
+    fdds::Publisher* publisher = find_or_create_publisher(partition);
+    fdds::DataWriter* writer = publisher->create_datawriter_with_profile(
+        topic, std::string(profile), listener, fdds::StatusMask::all());
+    if (writer == nullptr) {
+      throw DdsError("cannot create writer on '" + std::string(topic_name) +
+                     "' with data_writer profile '" + std::string(profile) +
+                     "' (missing from the QoS file?)");
+    }
+    return writer;
+  }
+
+  fdds::DataReader* create_reader(std::string_view topic_name,
+                                  const std::function<fdds::TypeSupport()>& type,
+                                  std::string_view profile, std::string_view partition,
+                                  fdds::DataReaderListener* listener) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    fdds::Topic* topic = find_or_create_topic(topic_name, type);
+    fdds::Subscriber* subscriber = find_or_create_subscriber(partition);
+    fdds::DataReader* reader = subscriber->create_datareader_with_profile(
+        topic, std::string(profile), listener, fdds::StatusMask::all());
+    if (reader == nullptr) {
+      throw DdsError("cannot create reader on '" + std::string(topic_name) +
+                     "' with data_reader profile '" + std::string(profile) +
+                     "' (missing from the QoS file?)");
+    }
+    return reader;
+  }
+
+  // Fast DDS 2.9 hands out the parent only as `const Publisher*` / `const Subscriber*`, while the
+  // deleting calls are non-const; the parents are ours (created above), so casting is safe.
+  void delete_writer(fdds::DataWriter* writer) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (const_cast<fdds::Publisher*>(writer->get_publisher())->delete_datawriter(writer) !=
+        ReturnCode_t::RETCODE_OK) {
+      spdlog::error("dds: cannot delete writer on '{}'", writer->get_topic()->get_name());
+    }
+  }
+
+  void delete_reader(fdds::DataReader* reader) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (const_cast<fdds::Subscriber*>(reader->get_subscriber())->delete_datareader(reader) !=
+        ReturnCode_t::RETCODE_OK) {
+      spdlog::error("dds: cannot delete reader on '{}'",
+                    reader->get_topicdescription()->get_name());
+    }
+  }
+
+  int domain_id() const { return domain_id_; }
+  fdds::DomainParticipant* native() const { return participant_; }
+
+ private:
+  fdds::Topic* find_or_create_topic(std::string_view name,
+                                    const std::function<fdds::TypeSupport()>& type) {
+    fdds::TypeSupport support = type();
+    const std::string type_name = support.get_type_name();
+    if (auto it = topics_.find(name); it != topics_.end()) {
+      if (it->second->get_type_name() != type_name) {
+        throw DdsError("topic '" + std::string(name) + "' exists with type " +
+                       it->second->get_type_name() + ", not " + type_name);
+      }
+      return it->second;
+    }
+    if (participant_->find_type(type_name).empty() &&
+        support.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+      throw DdsError("cannot register type " + type_name);
+    }
+    fdds::Topic* topic =
+        participant_->create_topic(std::string(name), type_name, fdds::TOPIC_QOS_DEFAULT);
+    if (topic == nullptr) {
+      throw DdsError("cannot create topic '" + std::string(name) + "' of type " + type_name);
+    }
+    topics_.emplace(std::string(name), topic);
+    return topic;
+  }
+
+  fdds::Publisher* find_or_create_publisher(std::string_view partition) {
+    if (auto it = publishers_.find(partition); it != publishers_.end()) {
+      return it->second;
+    }
+    // Partitions belong to publishers and subscribers in DDS, not to writers and readers, so one
+    // publisher (subscriber) per partition; its QoS is the default apart from the partition.
+    fdds::PublisherQos qos = participant_->get_default_publisher_qos();
+    if (!partition.empty()) {
+      qos.partition().push_back(std::string(partition).c_str());
+    }
+    fdds::Publisher* publisher = participant_->create_publisher(qos);
+    if (publisher == nullptr) {
+      throw DdsError("cannot create publisher in partition '" + std::string(partition) + "'");
+    }
+    publishers_.emplace(std::string(partition), publisher);
+    return publisher;
+  }
+
+  fdds::Subscriber* find_or_create_subscriber(std::string_view partition) {
+    if (auto it = subscribers_.find(partition); it != subscribers_.end()) {
+      return it->second;
+    }
+    fdds::SubscriberQos qos = participant_->get_default_subscriber_qos();
+    if (!partition.empty()) {
+      qos.partition().push_back(std::string(partition).c_str());
+    }
+    fdds::Subscriber* subscriber = participant_->create_subscriber(qos);
+    if (subscriber == nullptr) {
+      throw DdsError("cannot create subscriber in partition '" + std::string(partition) + "'");
+    }
+    subscribers_.emplace(std::string(partition), subscriber);
+    return subscriber;
+  }
+
+  int domain_id_;
+  fdds::DomainParticipant* participant_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, fdds::Topic*, std::less<>> topics_;
+  std::map<std::string, fdds::Publisher*, std::less<>> publishers_;
+  std::map<std::string, fdds::Subscriber*, std::less<>> subscribers_;
+};
+
+// ---- EndpointState ------------------------------------------------------------------------------
+
+bool EndpointState::wait_for_matched(int n, std::chrono::nanoseconds timeout) const {
+  std::unique_lock<std::mutex> lock(mutex);
+  return changed.wait_for(lock, clamp_timeout(timeout), [&] { return matched.load() >= n; });
+}
+
+bool EndpointState::wait_for_received(std::uint64_t n, std::chrono::nanoseconds timeout) const {
+  std::unique_lock<std::mutex> lock(mutex);
+  return changed.wait_for(lock, clamp_timeout(timeout), [&] { return received.load() >= n; });
+}
+
+void EndpointState::set_matched(std::int32_t value) {
+  matched.store(value);
+  notify();
+}
+
+void EndpointState::notify() {
+  // Taking the mutex orders the counter update before a waiter's predicate check, so no wake-up
+  // is lost between its check and its wait.
+  { std::lock_guard<std::mutex> lock(mutex); }
+  changed.notify_all();
+}
+
+// ---- WriterCore ---------------------------------------------------------------------------------
+
+WriterCore::WriterCore(std::shared_ptr<ParticipantCore> participant, std::string topic)
+    : participant_(std::move(participant)), topic_(std::move(topic)) {}
+
+WriterCore::~WriterCore() {
+  if (writer_ != nullptr) {
+    writer_->set_listener(nullptr);
+    participant_->delete_writer(writer_);
+  }
+}
+
+bool WriterCore::write(void* sample) {
+  if (writer_->write(sample)) {
+    published_.fetch_add(1, std::memory_order_relaxed);
+    return true;
+  }
+  failed_.fetch_add(1, std::memory_order_relaxed);
+  return false;
+}
+
+WriterCounters WriterCore::counters() const {
+  WriterCounters c;
+  c.published = published_.load();
+  c.failed = failed_.load();
+  c.matched = state_.matched.load();
+  c.deadline_missed = deadline_missed_.load();
+  c.liveliness_lost = liveliness_lost_.load();
+  c.incompatible_qos = incompatible_qos_.load();
+  return c;
+}
+
+void WriterCore::on_publication_matched(fdds::DataWriter* /*writer*/,
+                                        const fdds::PublicationMatchedStatus& info) {
+  state_.set_matched(info.current_count);
+}
+
+void WriterCore::on_offered_deadline_missed(fdds::DataWriter* /*writer*/,
+                                            const fdds::OfferedDeadlineMissedStatus& status) {
+  deadline_missed_.store(static_cast<std::uint64_t>(status.total_count));
+}
+
+void WriterCore::on_offered_incompatible_qos(fdds::DataWriter* /*writer*/,
+                                             const fdds::OfferedIncompatibleQosStatus& status) {
+  incompatible_qos_.store(static_cast<std::uint64_t>(status.total_count));
+  spdlog::warn("dds: writer on '{}' found a reader with incompatible {} QoS", topic_,
+               policy_name(status.last_policy_id));
+}
+
+void WriterCore::on_liveliness_lost(fdds::DataWriter* /*writer*/,
+                                    const fdds::LivelinessLostStatus& status) {
+  liveliness_lost_.store(static_cast<std::uint64_t>(status.total_count));
+}
+
+// ---- ReaderCore ---------------------------------------------------------------------------------
+
+ReaderCore::ReaderCore(std::shared_ptr<ParticipantCore> participant, std::string topic)
+    : participant_(std::move(participant)), topic_(std::move(topic)) {}
+
+ReaderCore::~ReaderCore() { detach(); }
+
+void ReaderCore::detach() {
+  if (reader_ == nullptr) {
+    return;
+  }
+  reader_->set_listener(nullptr);
+  {
+    // Waits for a callback in progress; one that starts later sees detached_ and returns.
+    std::lock_guard<std::mutex> lock(take_mutex_);
+    detached_ = true;
+  }
+  // Deleting the reader removes it from the receive threads, so no listener call follows.
+  participant_->delete_reader(reader_);
+  reader_ = nullptr;
+}
+
+bool ReaderCore::take_next(fdds::DataReader* reader, void* sample, SampleMeta& meta) {
+  fdds::SampleInfo info;
+  while (reader->take_next_sample(sample, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) {
+      continue;  // instance state change (e.g. a writer went away), no data
+    }
+    meta.source_timestamp_ns = info.source_timestamp.to_ns();
+    meta.reception_timestamp_ns = info.reception_timestamp.to_ns();
+    meta.writer_sequence = info.sample_identity.sequence_number().to64long();
+    const auto& guid = info.sample_identity.writer_guid();
+    std::copy(std::begin(guid.guidPrefix.value), std::end(guid.guidPrefix.value),
+              meta.writer_guid.begin());
+    std::copy(std::begin(guid.entityId.value), std::end(guid.entityId.value),
+              meta.writer_guid.begin() + 12);
+    meta.lost_total = lost_.load();
+    state_.received.fetch_add(1);
+    return true;
+  }
+  return false;
+}
+
+bool ReaderCore::wait_for_data(std::chrono::nanoseconds timeout) const {
+  const auto ns = clamp_timeout(timeout).count();
+  const eprosima::fastrtps::Duration_t duration(static_cast<std::int32_t>(ns / 1'000'000'000),
+                                                static_cast<std::uint32_t>(ns % 1'000'000'000));
+  return reader_->wait_for_unread_message(duration);
+}
+
+ReaderCounters ReaderCore::counters() const {
+  ReaderCounters c;
+  c.received = state_.received.load();
+  c.lost = lost_.load();
+  c.rejected = rejected_.load();
+  c.deadline_missed = deadline_missed_.load();
+  c.liveliness_changes = liveliness_changes_.load();
+  c.alive_writers = alive_writers_.load();
+  c.matched = state_.matched.load();
+  c.incompatible_qos = incompatible_qos_.load();
+  return c;
+}
+
+void ReaderCore::on_data_available(fdds::DataReader* reader) {
+  {
+    std::lock_guard<std::mutex> lock(take_mutex_);
+    if (detached_) {
+      return;
+    }
+    drain(reader);
+  }
+  state_.notify();
+}
+
+void ReaderCore::on_subscription_matched(fdds::DataReader* /*reader*/,
+                                         const fdds::SubscriptionMatchedStatus& info) {
+  state_.set_matched(info.current_count);
+}
+
+void ReaderCore::on_requested_deadline_missed(fdds::DataReader* /*reader*/,
+                                              const fdds::RequestedDeadlineMissedStatus& status) {
+  deadline_missed_.store(static_cast<std::uint64_t>(status.total_count));
+}
+
+void ReaderCore::on_liveliness_changed(fdds::DataReader* /*reader*/,
+                                       const fdds::LivelinessChangedStatus& status) {
+  alive_writers_.store(status.alive_count);
+  liveliness_changes_.fetch_add(1);
+}
+
+void ReaderCore::on_sample_rejected(fdds::DataReader* /*reader*/,
+                                    const fdds::SampleRejectedStatus& status) {
+  rejected_.store(static_cast<std::uint64_t>(status.total_count));
+}
+
+void ReaderCore::on_requested_incompatible_qos(fdds::DataReader* /*reader*/,
+                                               const fdds::RequestedIncompatibleQosStatus& status) {
+  incompatible_qos_.store(static_cast<std::uint64_t>(status.total_count));
+  spdlog::warn("dds: reader on '{}' found a writer with incompatible {} QoS", topic_,
+               policy_name(status.last_policy_id));
+}
+
+void ReaderCore::on_sample_lost(fdds::DataReader* /*reader*/,
+                                const fdds::SampleLostStatus& status) {
+  lost_.store(static_cast<std::uint64_t>(status.total_count));
+}
+
+}  // namespace detail
+
+// ---- Participant --------------------------------------------------------------------------------
+
+Participant::Participant(const ParticipantConfig& config)
+    : core_(std::make_shared<detail::ParticipantCore>(config)) {}
+
+Participant::~Participant() = default;
+
+void Participant::create_writer(detail::WriterCore& core, std::string_view topic,
+                                const TypeFactory& type, std::string_view profile,
+                                std::string_view partition) {
+  core.attach(core_->create_writer(topic, type, profile, partition, &core));
+}
+
+void Participant::create_reader(detail::ReaderCore& core, std::string_view topic,
+                                const TypeFactory& type, std::string_view profile,
+                                std::string_view partition) {
+  core.attach(core_->create_reader(topic, type, profile, partition, &core));
+}
+
+void Participant::load_profiles(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    throw DdsError("QoS file not found: " + file.string());
+  }
+  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file.string()) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw DdsError("QoS file does not load as Fast DDS XML profiles: " + file.string());
+  }
+}
+
+int Participant::domain_id() const { return core_->domain_id(); }
+
+eprosima::fastdds::dds::DomainParticipant* Participant::native() const { return core_->native(); }
+
+}  // namespace mmeloc::dds

@@ -1,0 +1,1 @@
+mmeloc_add_library(NAME stats SOURCES src/stats.cpp)
