@@ -6,7 +6,8 @@ mmeloc_add_library(NAME dds
     src/partition.cpp
     src/shutdown_signal.cpp
     src/health_publisher.cpp
+    src/node_config.cpp
   PUBLIC_LINK mmeloc::msgs mmeloc::stats fastrtps fastcdr Threads::Threads
-  PRIVATE_LINK spdlog::spdlog)
+  PRIVATE_LINK spdlog::spdlog mmeloc::config)
 target_compile_definitions(mmeloc_dds PRIVATE
   MMELOC_SHIPPED_QOS_FILE="${MMELOC_SOURCE_CONFIG_DIR}/qos/mmeloc_qos.xml")

@@ -1,0 +1,36 @@
+#pragma once
+// The `dds:` section every service's YAML starts with: which domain and pad the node serves, and
+// where its QoS profiles come from.
+//
+//   dds:
+//     domain_id: 0                     # DDS domain of the airport, 0..232
+//     pad_id: A                        # the pad this instance serves (partition pad.A)
+//     qos_file: config/qos/mmeloc_qos.xml
+//     participant_profile: mmeloc_participant
+
+#include <mmeloc/dds/participant.hpp>
+
+#include <string>
+
+namespace mmeloc::config {
+class Reader;
+}
+
+namespace mmeloc::dds {
+
+struct NodeDdsConfig {
+  int domain_id = 0;
+  std::string pad_id;                 ///< validated like pad_partition()
+  std::string qos_file;               ///< relative paths are taken from the working directory
+  std::string participant_profile{profiles::kParticipant};
+
+  /// Participant settings for a node called `service` ("<pad>/<service>" in discovery).
+  ParticipantConfig participant(const std::string& service) const;
+  std::string partition() const;
+};
+
+/// Reads the `dds` section of `r` (required). A pad id that is not a valid partition name, or a
+/// profile that is not a participant profile, is reported as a configuration error at its key.
+NodeDdsConfig parse_node_dds_config(const config::Reader& r);
+
+}  // namespace mmeloc::dds

@@ -1,0 +1,146 @@
+// mmeloc-topic-summary: listens to every mmE-Loc topic of one pad (or of all pads) for a while and
+// prints, per topic and pad, the samples received, their rate, sequence gaps and the delivery
+// latency from the publishing driver's stamp. The main job ends with this table; exits 1 when an
+// expected topic stayed silent.
+#include "mmeloc/app/main.hpp"
+#include "mmeloc/dds/partition.hpp"
+#include "mmeloc/dds/participant.hpp"
+#include "mmeloc/dds/shutdown_signal.hpp"
+#include "mmeloc/dds/topics.hpp"
+#include "mmeloc/msg/DroneLocationPubSubTypes.h"
+#include "mmeloc/msg/DroneMeasurementPubSubTypes.h"
+#include "mmeloc/msg/EventPacketPubSubTypes.h"
+#include "mmeloc/msg/GroundTruthPubSubTypes.h"
+#include "mmeloc/msg/ImuSamplePubSubTypes.h"
+#include "mmeloc/msg/ObjectTrackPubSubTypes.h"
+#include "mmeloc/msg/RadarScanPubSubTypes.h"
+#include "mmeloc/msg/ServiceHealthPubSubTypes.h"
+#include "mmeloc/stats/stats.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace mdds = mmeloc::dds;
+namespace msg = mmeloc::msg;
+namespace stats = mmeloc::stats;
+using mmeloc::app::ExitCode;
+
+namespace {
+
+struct TopicStats {
+  std::uint64_t samples = 0;
+  std::uint64_t gaps = 0;  ///< samples missing between consecutive header.seq of one writer
+  std::int64_t first_ns = 0, last_ns = 0;  ///< host monotonic receive times
+  std::uint64_t last_seq = 0;
+  stats::LatencyHistogram latency_ns;  ///< receive time - header.t_driver_out_ns (same host)
+};
+
+class Summary {
+ public:
+  void add(const std::string& topic, const msg::Header& h) {
+    const std::int64_t now = stats::monotonic_ns();
+    std::lock_guard lock(mutex_);
+    TopicStats& s = by_topic_[{topic, h.pad_id().to_string()}];
+    if (s.samples == 0) s.first_ns = now;
+    else if (h.seq() > s.last_seq + 1) s.gaps += h.seq() - s.last_seq - 1;
+    s.last_seq = h.seq();
+    s.last_ns = now;
+    ++s.samples;
+    if (h.t_driver_out_ns() > 0 && now >= h.t_driver_out_ns()) {
+      s.latency_ns.record(static_cast<std::uint64_t>(now - h.t_driver_out_ns()));
+    }
+  }
+
+  // Prints the table; returns the topics (of `expected`) that received nothing.
+  std::vector<std::string> print(const std::set<std::string>& expected) const {
+    std::lock_guard lock(mutex_);
+    std::printf("\n%-26s %-8s %10s %10s %8s %12s %12s\n", "topic", "pad", "samples", "rate_hz",
+                "gaps", "lat_p50_us", "lat_p99_us");
+    std::set<std::string> seen;
+    for (const auto& [key, s] : by_topic_) {
+      const double span_s = static_cast<double>(s.last_ns - s.first_ns) * 1e-9;
+      const double rate = s.samples > 1 && span_s > 0 ? static_cast<double>(s.samples - 1) / span_s : 0.0;
+      std::printf("%-26s %-8s %10llu %10.1f %8llu %12.1f %12.1f\n", key.first.c_str(),
+                  key.second.c_str(), static_cast<unsigned long long>(s.samples), rate,
+                  static_cast<unsigned long long>(s.gaps),
+                  static_cast<double>(s.latency_ns.percentile(0.5)) * 1e-3,
+                  static_cast<double>(s.latency_ns.percentile(0.99)) * 1e-3);
+      seen.insert(key.first);
+    }
+    std::vector<std::string> silent;
+    for (const auto& t : expected)
+      if (!seen.count(t)) silent.push_back(t);
+    return silent;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::pair<std::string, std::string>, TopicStats> by_topic_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return mmeloc::app::run_main("mmeloc-topic-summary", [&] {
+    mdds::ShutdownSignal shutdown;  // first: blocks the signals before any DDS thread starts
+
+    CLI::App cli{"Summarise the mmE-Loc topics of a pad"};
+    std::string pad = "A";
+    double duration_s = 10.0;
+    int domain = 0;
+    std::string qos_file = mdds::shipped_qos_file().string();
+    std::string profile{mdds::profiles::kParticipant};
+    std::vector<std::string> expect;
+    cli.add_option("--pad", pad, "pad id, or '*' for every pad");
+    cli.add_option("--duration", duration_s, "seconds to listen")->check(CLI::Range(0.1, 86400.0));
+    cli.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
+    cli.add_option("--qos-file", qos_file, "Fast DDS XML profiles")->check(CLI::ExistingFile);
+    cli.add_option("--participant-profile", profile, "participant profile name");
+    cli.add_option("--expect", expect, "topics that must receive samples (exit 1 otherwise)");
+    try {
+      cli.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return static_cast<ExitCode>(cli.exit(e) == 0 ? 0 : 2);
+    }
+    std::string partition;
+    try {
+      partition = pad == "*" ? std::string(mdds::kAllPadsPartition) : mdds::pad_partition(pad);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "mmeloc-topic-summary: --pad: %s\n", e.what());
+      return ExitCode::kConfigError;
+    }
+
+    mdds::Participant participant({.qos_file = qos_file, .profile = profile, .domain_id = domain,
+                                   .name = "topic-summary"});
+    Summary summary;
+    // Sensor streams are best effort: a reliable reader would not match them.
+    const auto sensor = mdds::profiles::kRecorderSensorReader;
+    const auto reliable = mdds::profiles::kRecorderReader;
+    auto on = [&summary](std::string_view topic) {
+      return [&summary, t = std::string(topic)](const auto& sample, const mdds::SampleMeta&) {
+        summary.add(t, sample.header());
+      };
+    };
+    auto r1 = participant.make_reader<msg::EventPacketPubSubType>(mdds::topics::kEvents, sensor, partition, on(mdds::topics::kEvents));
+    auto r2 = participant.make_reader<msg::RadarScanPubSubType>(mdds::topics::kRadar, sensor, partition, on(mdds::topics::kRadar));
+    auto r3 = participant.make_reader<msg::ImuSamplePubSubType>(mdds::topics::kImu, sensor, partition, on(mdds::topics::kImu));
+    auto r4 = participant.make_reader<msg::DroneMeasurementPubSubType>(mdds::topics::kDroneMeasurement, reliable, partition, on(mdds::topics::kDroneMeasurement));
+    auto r5 = participant.make_reader<msg::ObjectTrackArrayPubSubType>(mdds::topics::kObjectTracks, reliable, partition, on(mdds::topics::kObjectTracks));
+    auto r6 = participant.make_reader<msg::DroneLocationPubSubType>(mdds::topics::kDroneLocation, reliable, partition, on(mdds::topics::kDroneLocation));
+    auto r7 = participant.make_reader<msg::GroundTruthPubSubType>(mdds::topics::kGroundTruth, reliable, partition, on(mdds::topics::kGroundTruth));
+    // Health is keyed per instance: its own reader profile holds one report per instance.
+    auto r8 = participant.make_reader<msg::ServiceHealthPubSubType>(mdds::topics::kHealth, mdds::profiles::kHealth, partition, on(mdds::topics::kHealth));
+
+    shutdown.wait_for(std::chrono::nanoseconds(static_cast<std::int64_t>(duration_s * 1e9)));
+    const auto silent = summary.print({expect.begin(), expect.end()});
+    for (const auto& t : silent) std::printf("topic-summary: expected topic %s received nothing\n", t.c_str());
+    return silent.empty() ? ExitCode::kOk : ExitCode::kRuntimeError;
+  });
+}

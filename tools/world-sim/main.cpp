@@ -1,0 +1,132 @@
+// mmeloc-world-sim: the simulated pad's world on DDS. Publishes the drone's ground truth and its
+// IMU (what the flight controller would report) from the scenario world model, paced by scenario
+// time, until the scenario ends or SIGINT/SIGTERM.
+#include "conversions.hpp"
+#include "world_sim_params.hpp"
+
+#include "mmeloc/app/main.hpp"
+#include "mmeloc/dds/health_publisher.hpp"
+#include "mmeloc/dds/participant.hpp"
+#include "mmeloc/dds/shutdown_signal.hpp"
+#include "mmeloc/dds/topics.hpp"
+#include "mmeloc/msg/GroundTruthPubSubTypes.h"
+#include "mmeloc/msg/ImuSamplePubSubTypes.h"
+#include "mmeloc/scenario/scenario_config.hpp"
+#include "mmeloc/stats/stats.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace mmeloc;
+// Fast DDS declares a global namespace `dds`; an alias keeps ours unambiguous.
+namespace mdds = mmeloc::dds;
+
+int main(int argc, char** argv) {
+  return app::run_main("mmeloc-world-sim", [&] {
+    mdds::ShutdownSignal shutdown;  // first: blocks the signals before any DDS thread starts
+
+    CLI::App cli{"Publish the simulated pad's ground truth and IMU on DDS"};
+    std::string config_file = "config/world-sim/world_sim.yaml";
+    std::string scenario_override, pacing_override, pad_override;
+    double duration_override = -1.0;
+    int domain_override = -1;
+    int wait_subscribers = 0;
+    cli.add_option("--config", config_file, "service YAML");
+    cli.add_option("--scenario", scenario_override, "scenario YAML (overrides the config)");
+    cli.add_option("--duration", duration_override, "seconds of scenario time to publish");
+    cli.add_option("--pacing", pacing_override, "realtime | fast | <rate>");
+    cli.add_option("--pad", pad_override, "pad id (overrides the config)");
+    cli.add_option("--domain", domain_override, "DDS domain id (overrides the config)");
+    cli.add_option("--wait-subscribers", wait_subscribers,
+                   "wait (10 s at most) until this many readers match the ground-truth topic, so "
+                   "that a recorder started just before misses nothing");
+    try {
+      cli.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return static_cast<app::ExitCode>(cli.exit(e) == 0 ? 0 : 2);
+    }
+
+    world_sim::Params p = world_sim::load_params(config_file);
+    if (!scenario_override.empty()) p.scenario_file = scenario_override;
+    if (duration_override >= 0) p.duration_s = duration_override;
+    if (!pacing_override.empty()) p.pacing = app::pacing_from_string(pacing_override);
+    if (!pad_override.empty()) p.dds.pad_id = pad_override;
+    if (domain_override >= 0) p.dds.domain_id = domain_override;
+    try {
+      (void)p.dds.partition();  // validates a pad id given on the command line
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "mmeloc-world-sim: --pad: %s\n", e.what());
+      return app::ExitCode::kConfigError;
+    }
+
+    const scenario::ScenarioConfig scenario = scenario::load_scenario(p.scenario_file);
+    const scenario::World world(scenario, p.seed.value_or(scenario.seed));
+    const double duration_s = p.duration_s > 0 ? std::min(p.duration_s, world.duration_s())
+                                               : world.duration_s();
+    const auto end_ns = static_cast<std::int64_t>(std::llround(duration_s * 1e9));
+    const auto gt_period_ns = static_cast<std::int64_t>(std::llround(1e9 / p.ground_truth_rate_hz));
+
+    mdds::Participant participant(p.dds.participant("world-sim"));
+    const std::string partition = p.dds.partition();
+    auto gt_writer = participant.make_writer<msg::GroundTruthPubSubType>(
+        mdds::topics::kGroundTruth, mdds::profiles::kEstimate, partition);
+    auto imu_writer = participant.make_writer<msg::ImuSamplePubSubType>(
+        mdds::topics::kImu, mdds::profiles::kSensorStream, partition);
+    mdds::HealthPublisher health(participant, {.service = "world-sim", .pad_id = p.dds.pad_id, .instance = "world-sim"},
+                                partition);
+    health.add_output(gt_writer);
+    health.add_output(imu_writer);
+    health.start();
+    health.set_status(msg::HEALTH_OK, "publishing " + scenario.name);
+    spdlog::info("world-sim: pad {} scenario {} ({:.1f} s), ground truth {:.0f} Hz, IMU {:.0f} Hz",
+                 p.dds.pad_id, scenario.name, duration_s, p.ground_truth_rate_hz,
+                 world.config().imu.rate_hz);
+
+    if (wait_subscribers > 0 &&
+        !gt_writer.wait_for_matched(wait_subscribers, std::chrono::seconds(10))) {
+      spdlog::warn("world-sim: {} subscriber(s) not matched after 10 s; publishing anyway",
+                   wait_subscribers);
+    }
+    scenario::ImuSimulator imu(world);
+    scenario::ImuSample next_imu = imu.next();
+    std::int64_t next_gt_ns = 0;
+    std::uint64_t gt_seq = 0, imu_seq = 0;
+    app::Pacer pacer(p.pacing);
+    bool stopped = false;
+    while (!stopped) {
+      const bool imu_first = p.publish_imu && next_imu.stamp_ns < next_gt_ns;
+      const std::int64_t t_ns = imu_first ? next_imu.stamp_ns : next_gt_ns;
+      if (t_ns > end_ns) break;
+      if (const auto due = pacer.due(t_ns); due && shutdown.wait_until(*due)) {
+        stopped = true;
+        break;
+      }
+      const std::int64_t now = stats::monotonic_ns();
+      if (imu_first) {
+        auto m = world_sim::to_msg(next_imu, world.drone_at_ns(next_imu.stamp_ns).q_WD,
+                                   p.dds.pad_id, imu_seq++);
+        m.header().t_source_complete_ns(now);
+        m.header().t_driver_out_ns(stats::monotonic_ns());
+        imu_writer.publish(m);
+        next_imu = imu.next();
+      } else {
+        const scenario::DroneState drone = world.drone_at_ns(next_gt_ns);
+        auto m = world_sim::to_msg(world.ground_truth(static_cast<double>(next_gt_ns) * 1e-9),
+                                   drone, p.dds.pad_id, gt_seq++);
+        m.header().t_source_complete_ns(now);
+        m.header().t_driver_out_ns(stats::monotonic_ns());
+        gt_writer.publish(m);
+        next_gt_ns += gt_period_ns;
+      }
+      if (shutdown.requested()) stopped = true;
+    }
+    health.stop();
+    std::printf("world-sim: published %llu ground-truth and %llu IMU samples (%s)\n",
+                static_cast<unsigned long long>(gt_seq), static_cast<unsigned long long>(imu_seq),
+                stopped ? "stopped by signal" : "scenario complete");
+    return app::ExitCode::kOk;
+  });
+}
