@@ -36,4 +36,8 @@ NodeDdsConfig parse_node_dds_config(const config::Reader& root) {
   return c;
 }
 
+NodeDdsConfig load_node_dds_config(const std::string& file) {
+  return config::load<NodeDdsConfig>(file, 1, parse_node_dds_config);
+}
+
 }  // namespace mmeloc::dds

@@ -33,4 +33,8 @@ struct NodeDdsConfig {
 /// profile that is not a participant profile, is reported as a configuration error at its key.
 NodeDdsConfig parse_node_dds_config(const config::Reader& r);
 
+/// Loads a pad file (config/pads/*.yaml: `version: 1` and a `dds` section), which every service of
+/// that pad shares so a pad's identity is written once. Throws config::ConfigError.
+NodeDdsConfig load_node_dds_config(const std::string& file);
+
 }  // namespace mmeloc::dds

@@ -1,0 +1,113 @@
+# CCT tracker (paper §4.1): SAE event filter, grid detection, Kalman box tracking, radar tracking
+# model, consistency-instructed alignment, micro-motion bins, rotor-ellipse symmetry and the
+# landing-drone choice. Every key is required. Model, stages and limits: services/tracker/README.md.
+# Sized for the EVK4 HD (1280 x 720, fx = 1471.9 px) and 1 ms event slices; the sensor size comes
+# from the calibration file.
+version: 1
+
+sae:
+  # Burst thinning: a same-polarity event at a pixel less than T_k after the pixel's previous
+  # event does not update t_r and is dropped. One edge crossing fires its burst within a few
+  # hundred us; a 2-blade rotor at 140 rev/s passes a pixel every 3.6 ms.
+  T_k_us: 1000            # [us] T_k
+  # Neighbour support: kept only if one of the 8 neighbours fired less than T_n before. At the
+  # EVK4's ~1 ev/px/s background rate an isolated noise event passes with probability ~8 x T_n
+  # x 1/s = 1.6 %; a moving edge's neighbours fire within tens of us.
+  T_n_us: 2000            # [us] T_n
+
+grid:
+  c_w_px: 16              # [px] c_w, cell width (80 cells across the EVK4)
+  c_h_px: 16              # [px] c_h, cell height (45 cells down)
+  # A cell is active with more kept events than this in the last c_dt: a rotor disc fills a
+  # 16 x 16 cell with ~2 events/px per blade pass (hundreds per c_dt); kept noise gives ~0.
+  c_thres_events: 20      # [events] c_thres
+  c_dt_us: 5000           # [us] c_dt, counting window ending at the slice end
+  link_radius_cells: 1    # [cells] 1 = the paper's 8-connectivity
+  # A drone's left and right rotor pairs are separated by its quiet body (~0.4 x the pair's
+  # width on a Mini 3 Pro at any range): clusters this close (fraction of the smaller one's larger
+  # side) are one object. 0 = plain connectivity.
+  merge_gap_ratio: 0.5    # [1]
+
+kalman:
+  iou_threshold: 0.1      # [1] minimum IoU of prediction and proposal (1 kHz slices overlap a lot)
+  confirm_hits: 3         # [slices] associations to confirm a track
+  max_misses: 50          # [slices] a confirmed track survives 50 ms without a proposal
+  tentative_max_misses: 2 # [slices]
+  # Box centre: white acceleration of PSD q_a. 1e6 px^2/s^3 lets the image velocity change by
+  # ~1000 px/s in a second (2 m/s^2 at 3 m is ~1000 px/s^2).
+  accel_psd_px2_s3: 1.0e6 # [px^2/s^3]
+  size_psd_px2_s: 1.0e4   # [px^2/s] box size random walk (descending: the box grows)
+  sigma_centre_px: 2.0    # [px] proposal centre noise (the window's event extent jitters)
+  sigma_size_px: 4.0      # [px] proposal width/height noise
+  sigma_init_velocity_px_s: 500.0  # [px/s] velocity uncertainty of a new track
+
+radar:
+  min_range_m: 0.3        # [m] nearer points are antenna leakage / the pad itself
+  max_range_m: 30.0       # [m] beyond the landing approach (paper: below 10 m)
+  max_abs_doppler_mps: 40.0   # [m/s] larger |Doppler| is absurd for a landing drone
+  range_tolerance_m: 0.15     # [m] |(x, y, z)| must agree with the reported range
+  # Scans (200 Hz, slower over UART) serve the event slices within this time of their stamp.
+  max_age_ms: 25.0        # [ms]
+  history_scans: 8        # [scans] recent scans searched for the one nearest a slice
+  timeout_ms: 200.0       # [ms] no scan for this long: radar silent, events-only tracking
+
+alignment:
+  # Perpendicular gate from the box ray: base + per-metre growth (radar angle noise of ~3 deg is
+  # ~5 cm per metre of range).
+  perp_base_m: 0.2        # [m]
+  perp_per_m: 0.05        # [m/m]
+  angle_margin_deg: 5.0   # [deg] beyond the box's angular half-extent
+  range_gate_m: 0.4       # [m] depth extent of one object's points (drone ~0.4 m wide)
+  min_points: 1           # [points] an object cluster needs at least this many
+  # The cloud is sparse: a drone missing from a few consecutive scans is still radar-supported.
+  # Counted in scans (10 = 50 ms at 200 Hz): while no scan arrives nothing is lost.
+  support_hold_scans: 10  # [scans]
+
+micro_motion:
+  bin_px: 5               # [px] the paper's 5 x 5 px bins
+  # delta i: long enough for 2-3 blade passes per pixel at 100-140 rev/s (2 blades), short
+  # enough that the drone moves only a few px (1 m/s at 3 m is 5 px in 10 ms).
+  window_us: 10000        # [us] delta i
+  # A fully covered bin of a rotor disc: 25 px x 2 events per pass x 2-3 passes = 100-150 events;
+  # a ball or bird edge sweeping it once with one polarity gives ~25.
+  bin_min_events: 40      # [events]
+  on_fraction_min: 0.3    # [1] balanced polarity: ON share within [min, max]
+  on_fraction_max: 0.7    # [1]
+  min_box_events: 50      # [events] fewer in a box: micro-motion score 0
+
+structure:
+  period_us: 5000         # [us] ellipse fitting per track at most every 5 ms (5 slices)
+  min_cluster_bins: 3     # [bins] smaller propeller clusters are ignored
+  min_axis_px: 4.0        # [px] ellipses with a shorter minor axis are ignored
+  mirror_sigma: 0.25      # [1] mirror error / mean hub distance scoring e^-1
+  radius_sigma: 0.25      # [1] coefficient of variation of hub distances scoring e^-1
+  rotor_counts: [4, 6]    # [rotors] quad-X and hexacopter layouts
+  # Front and rear discs overlap in the image on stacked-arm airframes (Mini 3 Pro): two mirrored
+  # clusters count as a four/six-rotor drone.
+  accept_merged_pairs: true
+
+classifier:
+  evidence_alpha: 0.2     # [1] running average weight of each new micro-motion/symmetry score
+  micro_motion_min: 0.3   # [0..1] running micro-motion score of a drone
+  symmetry_min: 0.4       # [0..1] running symmetry score of a drone
+  release_ratio: 0.7      # [1] a drone stays one until a score drops below 0.7 x its minimum
+  require_radar: true     # a drone needs radar support unless the radar is silent
+
+landing:
+  motion_window_ms: 300.0     # [ms] range rate and image speed fitted over this history
+  motion_min_span_ms: 60.0    # [ms] less history: motion unknown
+  # Hovering drones sway by a few cm at periods of seconds (< 0.1 m/s); a landing drone descends
+  # or manoeuvres at 0.3-2 m/s.
+  hover_speed_max_mps: 0.2    # [m/s]
+  descent_rate_min_mps: 0.15  # [m/s]
+  switch_slices: 50           # [slices] a better landing candidate must win 50 ms in a row
+  nominal_range_m: 4.0        # [m] range for image speeds before any radar range
+
+input:
+  # EVT 3.0 readout steps back by ~11 us now and then; such events are processed at the newest
+  # time. Larger steps back are skipped and counted.
+  reorder_tolerance_us: 100   # [us]
+  slice_tolerance_us: 1000    # [us] events later than the slice end + this are skipped
+  clock_reset_ms: 1000.0      # [ms] time jumping back further restarts the tracker
+  event_timeout_ms: 50.0      # [ms] no event slice for this long: radar-only tracking
+  radar_only_gate_m: 0.5      # [m] radar-only: points this near the predicted drone position

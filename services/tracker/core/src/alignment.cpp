@@ -1,0 +1,100 @@
+#include "mmeloc/tracker/alignment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace mmeloc::tracker {
+
+ConsistencyAlignment::ConsistencyAlignment(const AlignmentParams& params,
+                                           const geometry::PinholeCamera& camera)
+    : params_(params), camera_(camera) {}
+
+Eigen::Vector3d ConsistencyAlignment::ray_through(const Box& box) const {
+  return camera_.back_project(box.centre());
+}
+
+double ConsistencyAlignment::angular_half_extent(const Box& box, const Eigen::Vector3d& ray) const {
+  double widest = 0.0;
+  const double xs[2] = {box.x, box.x + box.w};
+  const double ys[2] = {box.y, box.y + box.h};
+  for (double x : xs) {
+    for (double y : ys) {
+      const Eigen::Vector3d corner = camera_.back_project({x, y});
+      widest = std::max(widest, std::acos(std::clamp(corner.dot(ray), -1.0, 1.0)));
+    }
+  }
+  return widest;
+}
+
+void ConsistencyAlignment::align(std::span<const Box> boxes, const RadarScanE& scan,
+                                 std::vector<BoxAlignment>& out, std::vector<int>& owner) const {
+  out.resize(boxes.size());
+  for (auto& a : out) {
+    a.points.clear();
+    a.score = 0.0;
+  }
+  owner.assign(scan.points.size(), -1);
+  if (boxes.empty() || scan.points.empty()) return;
+
+  // Each point's relatively nearest box (d_perp / gate), if any box's gates admit it.
+  std::vector<Eigen::Vector3d>& rays = rays_;
+  std::vector<double>& max_angle = max_angle_;
+  rays.resize(boxes.size());
+  max_angle.resize(boxes.size());
+  const double margin = params_.angle_margin_deg * std::numbers::pi / 180.0;
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    rays[b] = ray_through(boxes[b]);
+    max_angle[b] = angular_half_extent(boxes[b], rays[b]) + margin;
+  }
+  candidates_.resize(boxes.size());
+  for (auto& c : candidates_) c.clear();
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    const Eigen::Vector3d& P = scan.points[i].p_E;
+    int best_box = -1;
+    double best = 1.0;
+    double best_along = 0.0;
+    for (std::size_t b = 0; b < boxes.size(); ++b) {
+      const double along = rays[b].dot(P);
+      if (!(along > 0.0)) continue;
+      const double perp = (P - along * rays[b]).norm();
+      const double gate = params_.perp_base_m + params_.perp_per_m * along;
+      const double ratio = perp / gate;
+      if (ratio > 1.0) continue;
+      const double angle = std::atan2(perp, along);
+      if (angle > max_angle[b]) continue;
+      if (ratio < best) {
+        best = ratio;
+        best_box = static_cast<int>(b);
+        best_along = along;
+      }
+    }
+    if (best_box >= 0) {
+      candidates_[static_cast<std::size_t>(best_box)].push_back(
+          {static_cast<std::uint32_t>(i), best_along, best});
+    }
+  }
+
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    auto& cand = candidates_[b];
+    if (cand.empty()) continue;
+    std::sort(cand.begin(), cand.end(),
+              [](const Candidate& a, const Candidate& c) { return a.along < c.along; });
+    // The nearest candidate along the ray whose range gate holds enough points.
+    for (std::size_t s = 0; s < cand.size(); ++s) {
+      std::size_t end = s;
+      while (end < cand.size() && cand[end].along - cand[s].along <= params_.range_gate_m) ++end;
+      if (end - s < static_cast<std::size_t>(std::max(1, params_.min_points))) continue;
+      double ratio_sum = 0.0;
+      for (std::size_t k = s; k < end; ++k) {
+        out[b].points.push_back(cand[k].point);
+        owner[cand[k].point] = static_cast<int>(b);
+        ratio_sum += cand[k].ratio;
+      }
+      out[b].score = std::clamp(1.0 - ratio_sum / static_cast<double>(end - s), 0.0, 1.0);
+      break;
+    }
+  }
+}
+
+}  // namespace mmeloc::tracker

@@ -1,0 +1,583 @@
+#include "mmeloc/tracker/cct.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace mmeloc::tracker {
+
+namespace {
+
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+  const std::int64_t q = a / b;
+  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
+}
+
+std::int64_t ms_to_ns(double ms) { return static_cast<std::int64_t>(std::llround(ms * 1e6)); }
+
+// Least-squares slope dy/dt [unit/s] of samples (t_ns, y) with t >= t_min; false if fewer than
+// two samples or a span under min_span_ns.
+template <class Ring, class Get>
+bool fit_slope(const Ring& r, std::int64_t t_min, std::int64_t min_span_ns, Get get, double& slope,
+               std::size_t* used = nullptr) {
+  double st = 0.0, sy = 0.0, stt = 0.0, sty = 0.0;
+  std::size_t n = 0;
+  std::int64_t t0 = 0, t_first = 0, t_last = 0;
+  for (std::size_t i = 0; i < r.size; ++i) {
+    const auto& s = r[i];
+    if (s.t_ns < t_min) continue;
+    if (n == 0) {
+      t0 = s.t_ns;
+      t_first = s.t_ns;
+    }
+    t_last = s.t_ns;
+    const double t = 1e-9 * static_cast<double>(s.t_ns - t0);
+    const double y = get(s);
+    st += t;
+    sy += y;
+    stt += t * t;
+    sty += t * y;
+    ++n;
+  }
+  if (used != nullptr) *used = n;
+  if (n < 2 || t_last - t_first < min_span_ns) return false;
+  const double dn = static_cast<double>(n);
+  const double den = dn * stt - st * st;
+  if (!(den > 0.0)) return false;
+  slope = (dn * sty - st * sy) / den;
+  return true;
+}
+
+}  // namespace
+
+Cct::Cct(const Params& params, const geometry::Calibration& calibration)
+    : params_(params),
+      calibration_(calibration),
+      camera_(calibration.camera),
+      width_(calibration.camera.width),
+      height_(calibration.camera.height),
+      sae_(params.sae, width_, height_),
+      grid_(params.grid, width_, height_),
+      tracker_(params.kalman),
+      radar_(params.radar, calibration.T_ER),
+      alignment_(params.alignment, camera_),
+      micro_(params.micro_motion, width_, height_),
+      structure_(params.structure),
+      selector_(params.landing) {}
+
+void Cct::reset() { reset_state(); }
+
+void Cct::reset_state() {
+  sae_.reset();
+  grid_.reset();
+  micro_.reset();
+  tracker_.reset();
+  radar_.reset();
+  selector_.reset();
+  evidence_.clear();
+  landing_ = LandingMemory{};
+  have_event_time_ = false;
+  have_slice_ = false;
+  have_scan_ = false;
+  tracks_out_.clear();
+  last_decisions_ = nullptr;
+}
+
+std::optional<DroneMeasurement> Cct::feed_events(std::span<const event_driver::Event> events,
+                                                 std::int64_t slice_end_ns) {
+  counters_.events_in += events.size();
+  decisions_.assign(events.size(),
+                    EventDecision::make(EventFilterResult::kInvalid, EventRegion::kNone));
+  last_decisions_ = nullptr;
+  const std::int64_t reset_ns = ms_to_ns(params_.input.clock_reset_ms);
+  if (have_slice_ && slice_end_ns < last_slice_end_ns_) {
+    if (last_slice_end_ns_ - slice_end_ns > reset_ns) {
+      ++counters_.clock_resets;
+      reset_state();
+    } else {
+      ++counters_.slices_time_backwards;
+      return std::nullopt;
+    }
+  }
+  ++counters_.slices;
+  have_slice_ = true;
+  last_slice_end_ns_ = slice_end_ns;
+
+  // 1-2. Event path: checks, SAE filter, grid and histogram windows. No allocation per event.
+  const std::int64_t latest_us = floor_div(slice_end_ns, 1000) + params_.input.slice_tolerance_us;
+  const std::int64_t reset_us = floor_div(reset_ns, 1000);
+  const std::int64_t reorder_us = params_.input.reorder_tolerance_us;
+  const auto width = static_cast<std::uint32_t>(width_);
+  const auto height = static_cast<std::uint32_t>(height_);
+  std::uint64_t kept = 0, noise = 0, burst = 0;
+  constexpr std::size_t kPrefetch = 8;  // events ahead: overlaps the cache misses of noise
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const event_driver::Event& e = events[i];
+    if (i + kPrefetch < events.size()) {
+      const event_driver::Event& ahead = events[i + kPrefetch];
+      if (ahead.x < width && ahead.y < height) sae_.prefetch(ahead.x, ahead.y);
+    }
+    if (e.x >= width || e.y >= height) {
+      ++counters_.events_out_of_range;
+      continue;
+    }
+    std::int64_t t = e.t_us;
+    if (t > latest_us) {
+      ++counters_.events_after_slice;
+      continue;
+    }
+    if (have_event_time_ && t < newest_event_us_) [[unlikely]] {
+      const std::int64_t back = newest_event_us_ - t;
+      if (back <= reorder_us) {
+        ++counters_.events_reordered;
+        t = newest_event_us_;
+      } else if (back > reset_us) {
+        // The camera clock restarted mid-slice: start over from this event.
+        ++counters_.clock_resets;
+        sae_.reset();
+        grid_.reset();
+        micro_.reset();
+      } else {
+        ++counters_.events_time_backwards;
+        continue;
+      }
+    }
+    have_event_time_ = true;
+    newest_event_us_ = t;
+    const int p = e.p != 0 ? 1 : 0;
+    const EventFilterResult r = sae_.process(t, e.x, e.y, p);
+    decisions_[i] = EventDecision::make(r, EventRegion::kNone);
+    if (r == EventFilterResult::kKept) {
+      grid_.add(t, e.x, e.y, p);
+      micro_.add(t, e.x, e.y, p);
+      ++kept;
+    } else if (r == EventFilterResult::kNoise) {
+      ++noise;
+    } else {
+      ++burst;
+    }
+  }
+  counters_.events_kept += kept;
+  counters_.events_noise += noise;
+  counters_.events_burst += burst;
+
+  const std::int64_t now_us = floor_div(slice_end_ns, 1000);
+  const std::vector<Proposal>& proposals = grid_.detect(now_us);
+  micro_.advance(now_us);
+
+  // 3. Kalman tracks.
+  tracker_.update(slice_end_ns, proposals);
+  counters_.tracks_created = tracker_.created();
+  counters_.tracks_deleted = tracker_.deleted();
+  sync_evidence();
+
+  // 4. Radar alignment with the scan nearest in time.
+  RadarScanE* scan = radar_.scan_for(slice_end_ns);
+  const bool radar_silent =
+      !have_scan_ || slice_end_ns - last_scan_ns_ > ms_to_ns(params_.radar.timeout_ms);
+  if (scan == nullptr) ++counters_.slices_without_radar;
+  align_radar(scan);
+
+  // 5. Micro-motion, structure and drone classification.
+  update_evidence(slice_end_ns);
+  for (std::size_t k = 0; k < evidence_.size(); ++k) {
+    Evidence& ev = evidence_[k];
+    const KfTrack& t = tracker_.tracks()[k];
+    const bool live = t.state == TrackState::kConfirmed || t.state == TrackState::kCoasting;
+    const double keep = ev.is_drone ? params_.classifier.release_ratio : 1.0;
+    ev.is_drone = live && radar_supported(ev, radar_silent) &&
+                  ev.micro >= keep * params_.classifier.micro_motion_min &&
+                  ev.symmetry >= keep * params_.classifier.symmetry_min;
+  }
+
+  // 6. The landing drone.
+  select_landing();
+
+  // 7. Outputs.
+  fill_outputs(events, slice_end_ns, scan);
+  return make_measurement(slice_end_ns, scan, radar_silent);
+}
+
+void Cct::sync_evidence() {
+  const auto& tracks = tracker_.tracks();
+  evidence_next_.clear();
+  for (const KfTrack& t : tracks) {
+    auto it = std::find_if(evidence_.begin(), evidence_.end(),
+                           [&t](const Evidence& e) { return e.id == t.id; });
+    if (it != evidence_.end()) {
+      evidence_next_.push_back(std::move(*it));
+    } else {
+      Evidence ev;
+      ev.id = t.id;
+      evidence_next_.push_back(std::move(ev));
+    }
+  }
+  evidence_.swap(evidence_next_);
+}
+
+bool Cct::radar_supported(const Evidence& ev, bool silent) const {
+  if (!params_.classifier.require_radar || silent) return true;
+  return ev.ever_supported && ev.scans_missed <= params_.alignment.support_hold_scans;
+}
+
+void Cct::align_radar(RadarScanE* scan) {
+  if (scan == nullptr) return;
+  const auto& tracks = tracker_.tracks();
+  boxes_.clear();
+  box_track_.clear();
+  for (std::size_t k = 0; k < tracks.size(); ++k) {
+    if (tracks[k].state == TrackState::kLost) continue;
+    boxes_.push_back(tracks[k].box());
+    box_track_.push_back(static_cast<int>(k));
+  }
+  alignment_.align(boxes_, *scan, alignments_, point_owner_);
+  for (std::size_t b = 0; b < boxes_.size(); ++b) {
+    Evidence& ev = evidence_[static_cast<std::size_t>(box_track_[b])];
+    const BoxAlignment& a = alignments_[b];
+    const bool new_scan = ev.checked_seq != scan->seq;
+    ev.checked_seq = scan->seq;
+    if (!a.supported()) {
+      ++counters_.boxes_without_radar;
+      if (new_scan) ++ev.scans_missed;
+      continue;
+    }
+    ev.ever_supported = true;
+    ev.scans_missed = 0;
+    ev.association = a.score;
+    if (ev.has_obs && ev.obs.seq == scan->seq) continue;  // this scan is already in the history
+    const RadarObservation obs = RadarTrackingModel::observe(*scan, a.points);
+    // Eq. 5 between consecutive scans only: a gap would make U_E span several scan intervals.
+    if (ev.has_obs && obs.seq == ev.obs.seq + 1) {
+      ev.U_E = obs.centroid_E - ev.obs.centroid_E;
+      ev.has_U = true;
+      ev.U_seq = obs.seq;
+    }
+    ev.obs = obs;
+    ev.has_obs = true;
+    ev.ranges->push({obs.stamp_ns, obs.D_m});
+  }
+}
+
+void Cct::update_evidence(std::int64_t slice_end_ns) {
+  const auto& tracks = tracker_.tracks();
+  const std::int64_t now_us = floor_div(slice_end_ns, 1000);
+  const double alpha = params_.classifier.evidence_alpha;
+  for (std::size_t k = 0; k < tracks.size(); ++k) {
+    const KfTrack& t = tracks[k];
+    Evidence& ev = evidence_[k];
+    if (t.state == TrackState::kLost) continue;
+    const Box box = t.box();
+    ev.centres->push({slice_end_ns, box.cx(), box.cy(), 0.5 * (box.w + box.h)});
+    if (t.state == TrackState::kTentative) continue;
+    // Micro-motion every slice (cheap: the bins under the box), structure every period.
+    const MicroMotionResult mm = micro_.analyse(box);
+    ev.micro = (1.0 - alpha) * ev.micro + alpha * mm.score;
+    if (!ev.structure_done || now_us - ev.last_structure_us >= params_.structure.period_us) {
+      const StructureResult sr = structure_.extract(box, micro_, sae_, now_us);
+      ev.symmetry = (1.0 - alpha) * ev.symmetry + alpha * sr.symmetry.score;
+      if (sr.symmetry.rotor_count > 0) ev.rotor_count = sr.symmetry.rotor_count;
+      ev.structure_done = true;
+      ev.last_structure_us = now_us;
+    }
+    estimate_motion(ev, t, slice_end_ns);
+  }
+}
+
+void Cct::estimate_motion(Evidence& ev, const KfTrack& t, std::int64_t now_ns) const {
+  const std::int64_t window = ms_to_ns(params_.landing.motion_window_ms);
+  const std::int64_t span = ms_to_ns(params_.landing.motion_min_span_ms);
+  const std::int64_t t_min = now_ns - window;
+  const double D = ev.has_obs ? ev.obs.D_m : params_.landing.nominal_range_m;
+  double vx = 0.0, vy = 0.0, vs = 0.0;
+  const bool have_x = fit_slope(
+      *ev.centres, t_min, span, [](const CentreSample& s) { return s.cx; }, vx);
+  const bool have_y = fit_slope(
+      *ev.centres, t_min, span, [](const CentreSample& s) { return s.cy; }, vy);
+  const bool have_s = fit_slope(
+      *ev.centres, t_min, span, [](const CentreSample& s) { return s.size; }, vs);
+  ev.motion_known = have_x && have_y;
+  if (!ev.motion_known) return;
+  // [m/s] image speed at the drone's range; f in px.
+  ev.lateral_speed = std::hypot(vx, vy) * D / calibration_.camera.fx;
+  double dD = 0.0;
+  std::size_t n_ranges = 0;
+  if (fit_slope(
+          *ev.ranges, t_min, span, [](const RangeSample& s) { return s.D_m; }, dD, &n_ranges) &&
+      n_ranges >= 3) {
+    ev.range_rate = dD;
+    ev.range_rate_known = true;
+  } else if (have_s) {
+    // Without radar history: the box scales as 1/D, so D'/D = -s'/s.
+    const Box b = t.box();
+    const double size = std::max(1.0, 0.5 * (b.w + b.h));
+    ev.range_rate = -D * vs / size;
+    ev.range_rate_known = true;
+  } else {
+    ev.range_rate_known = false;
+  }
+}
+
+void Cct::select_landing() {
+  const auto& tracks = tracker_.tracks();
+  candidates_.clear();
+  for (std::size_t k = 0; k < tracks.size(); ++k) {
+    const Evidence& ev = evidence_[k];
+    if (!ev.is_drone) continue;
+    LandingCandidate c;
+    c.id = ev.id;
+    c.motion_known = ev.motion_known;
+    if (ev.motion_known) {
+      c.range_rate_mps = ev.range_rate_known ? ev.range_rate : 0.0;
+      c.speed_mps = std::hypot(c.range_rate_mps, ev.lateral_speed);
+    }
+    const Eigen::Vector3d ray = camera_.back_project(tracks[k].box().centre());
+    c.off_axis_rad = std::acos(std::clamp(ray.z(), -1.0, 1.0));
+    candidates_.push_back(c);
+  }
+  selector_.select(candidates_);
+}
+
+float Cct::confidence(double micro, double symmetry, double association, bool radar_valid,
+                      bool event_valid) {
+  // Equal weights of the three cues; without radar the association cue is missing (at most 2/3),
+  // a predicted box halves it.
+  double c = (micro + symmetry + (radar_valid ? association : 0.0)) / 3.0;
+  if (!event_valid) c *= 0.5;
+  return static_cast<float>(std::clamp(c, 0.0, 1.0));
+}
+
+void Cct::fill_outputs(std::span<const event_driver::Event> events, std::int64_t slice_end_ns,
+                       RadarScanE* scan) {
+  const auto& tracks = tracker_.tracks();
+  const std::optional<std::uint32_t> landing = selector_.current();
+  const std::int64_t max_age = ms_to_ns(params_.radar.max_age_ms);
+  tracks_out_.clear();
+  for (std::size_t k = 0; k < tracks.size(); ++k) {
+    const KfTrack& t = tracks[k];
+    const Evidence& ev = evidence_[k];
+    ObjectTrack o;
+    o.id = t.id;
+    o.box = t.box();
+    o.velocity_px_s = t.velocity();
+    o.age_ns = slice_end_ns - t.created_ns;
+    o.hits = t.hits;
+    o.misses = t.misses;
+    o.state = t.state;
+    o.associated = t.proposal >= 0;
+    o.radar_supported =
+        ev.ever_supported && ev.scans_missed <= params_.alignment.support_hold_scans;
+    o.is_drone = ev.is_drone;
+    o.is_landing = landing && *landing == t.id && ev.is_drone;
+    const bool radar_fresh = ev.has_obs && std::llabs(slice_end_ns - ev.obs.stamp_ns) <= max_age;
+    o.micro_motion_score = static_cast<float>(ev.micro);
+    o.symmetry_score = static_cast<float>(ev.symmetry);
+    o.association_score = o.radar_supported ? static_cast<float>(ev.association) : 0.0f;
+    o.drone_score = confidence(ev.micro, ev.symmetry, ev.association, radar_fresh, o.associated);
+    o.rotor_count = ev.rotor_count;
+    o.ray_E = camera_.back_project(o.box.centre());
+    if (ev.has_obs) {
+      o.range_m = ev.obs.D_m;
+      if (radar_fresh) o.p_E = o.ray_E * o.ray_E.dot(ev.obs.centroid_E);
+    }
+    if (ev.motion_known) {
+      o.lateral_speed_mps = ev.lateral_speed;
+      if (ev.range_rate_known) o.range_rate_mps = ev.range_rate;
+    }
+    tracks_out_.push_back(o);
+  }
+
+  // Regions of this slice's events, the landing drone's box first.
+  struct Region {
+    Box box;
+    EventRegion region;
+  };
+  Region regions[64];
+  std::size_t n_regions = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    for (const ObjectTrack& o : tracks_out_) {
+      if (o.state == TrackState::kLost || n_regions == 64) continue;
+      const EventRegion r = o.is_landing ? EventRegion::kLandingDrone
+                            : o.is_drone ? EventRegion::kHoveringDrone
+                                         : EventRegion::kObject;
+      const int want = pass == 0 ? 3 : pass == 1 ? 2 : 1;
+      if (static_cast<int>(r) != want) continue;
+      regions[n_regions++] = {o.box, r};
+    }
+  }
+  if (n_regions > 0) {
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      if (decisions_[i].filter() == EventFilterResult::kInvalid) continue;
+      const double x = events[i].x, y = events[i].y;
+      for (std::size_t k = 0; k < n_regions; ++k) {
+        if (regions[k].box.contains(x, y)) {
+          decisions_[i] = EventDecision::make(decisions_[i].filter(), regions[k].region);
+          break;
+        }
+      }
+    }
+  }
+
+  // The scan's point decisions: the highest any slice gave a point (see ScanDecisions).
+  if (scan != nullptr) {
+    ScanDecisions& d = scan->decisions;
+    for (std::size_t b = 0; b < boxes_.size(); ++b) {
+      const ObjectTrack& o = tracks_out_[static_cast<std::size_t>(box_track_[b])];
+      const PointDecision pd = o.is_landing ? PointDecision::kLandingDrone
+                               : o.is_drone ? PointDecision::kHoveringDrone
+                                            : PointDecision::kObject;
+      for (std::uint32_t pi : alignments_[b].points) {
+        const std::uint32_t input = scan->points[pi].index;
+        if (pd > d.decisions[input]) {
+          d.decisions[input] = pd;
+          d.track_ids[input] = o.id;
+        }
+      }
+    }
+    ++d.revision;
+    last_decisions_ = &d;
+  }
+}
+
+std::optional<DroneMeasurement> Cct::make_measurement(std::int64_t slice_end_ns, RadarScanE* scan,
+                                                      bool radar_silent) {
+  const std::optional<std::uint32_t> landing = selector_.current();
+  if (!landing) return std::nullopt;
+  const auto& tracks = tracker_.tracks();
+  std::size_t k = 0;
+  while (k < tracks.size() && tracks[k].id != *landing) ++k;
+  if (k == tracks.size() || !evidence_[k].is_drone) return std::nullopt;
+  const KfTrack& t = tracks[k];
+  Evidence& ev = evidence_[k];
+  const ObjectTrack& o = tracks_out_[k];
+
+  DroneMeasurement m;
+  m.event_stamp_ns = slice_end_ns;
+  m.track_id = t.id;
+  m.box_cx = static_cast<float>(o.box.cx());
+  m.box_cy = static_cast<float>(o.box.cy());
+  m.box_width = static_cast<float>(o.box.w);
+  m.box_height = static_cast<float>(o.box.h);
+  m.velocity_px_s = o.velocity_px_s;
+  m.ray_E = o.ray_E;
+  m.flags = t.proposal >= 0 ? flags::kEventValid : flags::kEventStale;
+  if (radar_silent) m.flags |= flags::kRadarSilent;
+  if (scan == nullptr) m.flags |= flags::kRadarStale;
+
+  const std::int64_t max_age = ms_to_ns(params_.radar.max_age_ms);
+  bool radar_valid = false;
+  if (ev.has_obs) {
+    m.radar_distance_m = ev.obs.D_m;
+    m.radar_direction_R = ev.obs.v_R;
+    m.radar_point_E = ev.obs.centroid_E;
+    m.radar_stamp_ns = ev.obs.stamp_ns;
+    m.radar_point_count = ev.obs.count;
+    if (std::llabs(slice_end_ns - ev.obs.stamp_ns) <= max_age) {
+      radar_valid = true;
+      m.flags |= flags::kRadarValid;
+      m.p_E = m.ray_E * m.ray_E.dot(ev.obs.centroid_E);
+      if (ev.has_U && ev.U_seq == ev.obs.seq) {
+        m.flags |= flags::kTranslationValid;
+        m.radar_translation_E = ev.U_E;
+      }
+      if (ev.reported_seq == ev.obs.seq) m.flags |= flags::kRadarRepeated;
+      ev.reported_seq = ev.obs.seq;
+    } else {
+      m.flags |= flags::kRadarStale;
+    }
+  }
+  m.association_score = radar_valid ? static_cast<float>(ev.association) : 0.0f;
+  m.micro_motion_score = static_cast<float>(ev.micro);
+  m.symmetry_score = static_cast<float>(ev.symmetry);
+  m.confidence = confidence(ev.micro, ev.symmetry, ev.association, radar_valid, t.proposal >= 0);
+
+  // Remembered for radar-only tracking should the events stop.
+  if (ev.has_obs) {
+    if (landing_.valid && landing_.track_id == t.id && ev.obs.seq > landing_.obs.seq &&
+        ev.obs.stamp_ns > landing_.obs.stamp_ns) {
+      landing_.velocity_E = (ev.obs.centroid_E - landing_.obs.centroid_E) /
+                            (1e-9 * static_cast<double>(ev.obs.stamp_ns - landing_.obs.stamp_ns));
+    } else if (!landing_.valid || landing_.track_id != t.id) {
+      landing_.velocity_E.setZero();
+    }
+    landing_.valid = true;
+    landing_.track_id = t.id;
+    landing_.box = o.box;
+    landing_.obs = ev.obs;
+    landing_.micro = m.micro_motion_score;
+    landing_.symmetry = m.symmetry_score;
+  }
+  ++counters_.measurements;
+  return m;
+}
+
+std::optional<DroneMeasurement> Cct::feed_radar(std::int64_t stamp_ns,
+                                                std::span<const radar_driver::RadarPoint> points) {
+  ++counters_.radar_scans;
+  last_decisions_ = nullptr;
+  if (have_scan_ && stamp_ns < last_scan_ns_ &&
+      last_scan_ns_ - stamp_ns > ms_to_ns(params_.input.clock_reset_ms)) {
+    // The radar's clock restarted: its history is meaningless against the new stamps.
+    ++counters_.clock_resets;
+    radar_.reset();
+    landing_.valid = false;
+    have_scan_ = false;
+  }
+  RadarScanE* scan = radar_.add_scan(stamp_ns, points, counters_);
+  if (scan == nullptr) return std::nullopt;
+  have_scan_ = true;
+  last_scan_ns_ = stamp_ns;
+
+  const bool events_silent =
+      !have_slice_ || stamp_ns - last_slice_end_ns_ > ms_to_ns(params_.input.event_timeout_ms);
+  if (!events_silent || !landing_.valid) return std::nullopt;
+
+  // Radar-only tracking: the points near where the landing drone should be now.
+  const double dt = 1e-9 * static_cast<double>(stamp_ns - landing_.obs.stamp_ns);
+  const Eigen::Vector3d predicted = landing_.obs.centroid_E + landing_.velocity_E * dt;
+  radar_only_points_.clear();
+  for (std::size_t i = 0; i < scan->points.size(); ++i) {
+    if ((scan->points[i].p_E - predicted).norm() <= params_.input.radar_only_gate_m) {
+      radar_only_points_.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  ++scan->decisions.revision;
+  last_decisions_ = &scan->decisions;
+  if (radar_only_points_.empty()) return std::nullopt;
+  const RadarObservation obs = RadarTrackingModel::observe(*scan, radar_only_points_);
+  for (std::uint32_t i : radar_only_points_) {
+    const std::uint32_t input = scan->points[i].index;
+    scan->decisions.decisions[input] = PointDecision::kLandingDrone;
+    scan->decisions.track_ids[input] = landing_.track_id;
+  }
+
+  DroneMeasurement m;
+  m.event_stamp_ns = stamp_ns;  // no event slice: the measurement refers to the scan's time
+  m.track_id = landing_.track_id;
+  m.box_cx = static_cast<float>(landing_.box.cx());
+  m.box_cy = static_cast<float>(landing_.box.cy());
+  m.box_width = static_cast<float>(landing_.box.w);
+  m.box_height = static_cast<float>(landing_.box.h);
+  m.ray_E = camera_.back_project(landing_.box.centre());
+  m.radar_distance_m = obs.D_m;
+  m.radar_direction_R = obs.v_R;
+  m.radar_point_E = obs.centroid_E;
+  m.radar_stamp_ns = obs.stamp_ns;
+  m.radar_point_count = obs.count;
+  m.p_E = obs.centroid_E;  // no event direction: the radar's own position
+  m.flags = flags::kRadarValid | flags::kEventStale | flags::kRadarOnly;
+  if (obs.seq == landing_.obs.seq + 1) {
+    m.radar_translation_E = obs.centroid_E - landing_.obs.centroid_E;
+    m.flags |= flags::kTranslationValid;
+  }
+  if (dt > 0.0) landing_.velocity_E = (obs.centroid_E - landing_.obs.centroid_E) / dt;
+  landing_.obs = obs;
+  m.micro_motion_score = landing_.micro;
+  m.symmetry_score = landing_.symmetry;
+  m.association_score = 0.0f;
+  m.confidence = confidence(landing_.micro, landing_.symmetry, 0.0, true, false);
+  ++counters_.radar_only_measurements;
+  return m;
+}
+
+}  // namespace mmeloc::tracker

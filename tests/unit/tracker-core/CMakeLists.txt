@@ -1,0 +1,15 @@
+mmeloc_add_unit_test(NAME test_tracker_core
+  SOURCES
+    test_params.cpp
+    test_sae_filter.cpp
+    test_grid_detector.cpp
+    test_box_tracker.cpp
+    test_radar_model.cpp
+    test_alignment.cpp
+    test_micro_motion.cpp
+    test_structure.cpp
+    test_landing_selector.cpp
+    test_cct.cpp
+  LINK mmeloc::tracker_core
+  LABEL unit
+  TIMEOUT 300)

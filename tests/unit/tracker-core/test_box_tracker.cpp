@@ -1,0 +1,128 @@
+// GIVEN proposals (hand-made, or from a moving square of events through the grid detection) WHEN
+// tracked by the Kalman/IoU tracker THEN one track per object with a stable id, the image
+// velocity of the motion, and the documented birth/confirmation/death.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "mmeloc/tracker/box_tracker.hpp"
+#include "mmeloc/tracker/grid_detector.hpp"
+
+using mmeloc::tracker::Box;
+using mmeloc::tracker::BoxTracker;
+using mmeloc::tracker::GridDetector;
+using mmeloc::tracker::GridParams;
+using mmeloc::tracker::KalmanParams;
+using mmeloc::tracker::Proposal;
+using mmeloc::tracker::TrackState;
+
+namespace {
+constexpr std::int64_t kMs = 1'000'000;  // [ns]
+
+Proposal proposal(double cx, double cy, double w, double h) {
+  Proposal p;
+  p.box = Box::from_centre(cx, cy, w, h);
+  p.events = 100;
+  return p;
+}
+}  // namespace
+
+TEST(BoxTracker, GivenAMovingSquareOfEventsWhenTrackedThenOneTrackWithItsVelocity) {
+  GridParams gp;
+  gp.c_thres_events = 20;
+  gp.c_dt_us = 5000;
+  GridDetector grid(gp, 1280, 720);
+  BoxTracker tracker(KalmanParams{});
+  // A 30 x 30 px square whose every pixel fires once per 1 ms slice, moving at (400, -200) px/s.
+  const double vx = 400.0, vy = -200.0;
+  std::set<std::uint32_t> ids;
+  for (int slice = 0; slice < 400; ++slice) {
+    const double t_s = slice * 1e-3;
+    const int x0 = static_cast<int>(std::lround(300.0 + vx * t_s));
+    const int y0 = static_cast<int>(std::lround(500.0 + vy * t_s));
+    const std::int64_t t_us = slice * 1000 + 500;
+    for (int y = y0; y < y0 + 30; ++y) {
+      for (int x = x0; x < x0 + 30; ++x) grid.add(t_us, x, y, (x + y) % 2);
+    }
+    const std::int64_t end_ns = (slice + 1) * kMs;
+    tracker.update(end_ns, grid.detect(end_ns / 1000));
+    for (const auto& t : tracker.tracks()) ids.insert(t.id);
+  }
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_EQ(ids.size(), 1u) << "the id never changed";
+  EXPECT_EQ(tracker.created(), 1u);
+  const auto& t = tracker.tracks()[0];
+  EXPECT_EQ(t.state, TrackState::kConfirmed);
+  EXPECT_NEAR(t.velocity().x(), vx, 0.05 * 400.0);
+  EXPECT_NEAR(t.velocity().y(), vy, 0.05 * 400.0);
+  // The window box is the union of the last c_dt of positions: 30 px + 5 ms of motion, centred
+  // half a window behind the square.
+  EXPECT_NEAR(t.box().w, 30.0 + 400.0 * 0.004, 3.0);
+  const double square_cx = 300.0 + vx * 0.3995 + 14.5;
+  EXPECT_NEAR(t.box().cx(), square_cx - vx * 0.002, 3.0);
+}
+
+TEST(BoxTracker, GivenAProposalWhenSeenConfirmHitsTimesThenConfirmedAndThenCoastsAndDies) {
+  KalmanParams kp;
+  kp.confirm_hits = 3;
+  kp.max_misses = 4;
+  BoxTracker tracker(kp);
+  const Proposal p = proposal(100, 100, 40, 40);
+  tracker.update(1 * kMs, std::span(&p, 1));
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_EQ(tracker.tracks()[0].state, TrackState::kTentative);
+  tracker.update(2 * kMs, std::span(&p, 1));
+  EXPECT_EQ(tracker.tracks()[0].state, TrackState::kTentative);
+  tracker.update(3 * kMs, std::span(&p, 1));
+  EXPECT_EQ(tracker.tracks()[0].state, TrackState::kConfirmed);
+  EXPECT_EQ(tracker.tracks()[0].hits, 3u);
+  for (int miss = 1; miss <= 4; ++miss) {
+    tracker.update((3 + miss) * kMs, {});
+    ASSERT_EQ(tracker.tracks().size(), 1u);
+    EXPECT_EQ(tracker.tracks()[0].state, TrackState::kCoasting) << miss;
+  }
+  tracker.update(8 * kMs, {});  // fifth miss > max_misses
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_EQ(tracker.tracks()[0].state, TrackState::kLost);  // reported once
+  tracker.update(9 * kMs, {});
+  EXPECT_TRUE(tracker.tracks().empty());
+  EXPECT_EQ(tracker.deleted(), 1u);
+}
+
+TEST(BoxTracker, GivenATentativeTrackWhenMissedTooOftenThenDeleted) {
+  KalmanParams kp;
+  kp.tentative_max_misses = 1;
+  BoxTracker tracker(kp);
+  const Proposal p = proposal(100, 100, 40, 40);
+  tracker.update(1 * kMs, std::span(&p, 1));
+  tracker.update(2 * kMs, {});
+  EXPECT_EQ(tracker.tracks()[0].state, TrackState::kTentative);
+  tracker.update(3 * kMs, {});
+  EXPECT_EQ(tracker.tracks()[0].state, TrackState::kLost);
+}
+
+TEST(BoxTracker, GivenTwoProposalsWhenAssociatingThenTheLargerIouWinsAndTheOtherIsBorn) {
+  BoxTracker tracker(KalmanParams{});
+  const Proposal first = proposal(100, 100, 40, 40);
+  tracker.update(1 * kMs, std::span(&first, 1));
+  const std::uint32_t id = tracker.tracks()[0].id;
+  // Next slice: one proposal overlaps by IoU 0.38, the other by 0.82 (both above 0.1).
+  const Proposal both[2] = {proposal(118, 100, 40, 40), proposal(104, 100, 40, 40)};
+  tracker.update(2 * kMs, both);
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  EXPECT_EQ(tracker.tracks()[0].id, id);
+  EXPECT_EQ(tracker.tracks()[0].proposal, 1);  // the nearer one
+  EXPECT_EQ(tracker.tracks()[1].proposal, 0);  // the other starts a new track
+  EXPECT_NE(tracker.tracks()[1].id, id);
+}
+
+TEST(BoxTracker, GivenNoOverlapWhenAssociatingThenANewTrack) {
+  BoxTracker tracker(KalmanParams{});
+  const Proposal a = proposal(100, 100, 20, 20);
+  const Proposal b = proposal(300, 100, 20, 20);
+  tracker.update(1 * kMs, std::span(&a, 1));
+  tracker.update(2 * kMs, std::span(&b, 1));
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  EXPECT_EQ(tracker.tracks()[0].proposal, -1);
+  EXPECT_EQ(tracker.tracks()[1].proposal, 0);
+}

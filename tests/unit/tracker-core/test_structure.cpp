@@ -1,0 +1,190 @@
+// GIVEN synthetic rotor discs (events generated here, head-on and tilted, in symmetric and
+// asymmetric layouts) WHEN the structure extraction fits ellipses and scores their symmetry THEN
+// a head-on disc gives a circle of the disc's diameter, a disc tilted by a gives minor/major =
+// cos a, quad-X and hexacopter layouts score high and an asymmetric layout low.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "mmeloc/tracker/sae_filter.hpp"
+#include "mmeloc/tracker/structure.hpp"
+#include "synthetic.hpp"
+
+using mmeloc::tracker::Box;
+using mmeloc::tracker::EventFilterResult;
+using mmeloc::tracker::MicroMotionHistogram;
+using mmeloc::tracker::MicroMotionParams;
+using mmeloc::tracker::RotorEllipse;
+using mmeloc::tracker::SaeFilter;
+using mmeloc::tracker::SaeParams;
+using mmeloc::tracker::score_symmetry;
+using mmeloc::tracker::StructureExtractor;
+using mmeloc::tracker::StructureParams;
+using mmeloc::tracker::StructureResult;
+namespace test = mmeloc::tracker::test;
+
+namespace {
+constexpr int kW = 1280, kH = 720;
+
+// Generates 20 ms of `events`, SAE-filters them into a histogram and extracts the structure.
+StructureResult extract(std::vector<test::Event> ev, const Box& box,
+                        const StructureParams& sp = StructureParams{}) {
+  test::sort_by_time(ev);
+  SaeFilter sae(SaeParams{}, kW, kH);
+  MicroMotionHistogram h(MicroMotionParams{}, kW, kH);
+  for (const auto& e : ev) {
+    if (sae.process(e.t_us, e.x, e.y, e.p) == EventFilterResult::kKept) {
+      h.add(e.t_us, e.x, e.y, e.p);
+    }
+  }
+  h.advance(20000);
+  StructureExtractor x(sp);
+  return x.extract(box, h, sae, 20000);
+}
+
+RotorEllipse ellipse_at(double x, double y, double major = 40.0, double minor = 40.0) {
+  RotorEllipse e;
+  e.centre = {x, y};
+  e.major_px = major;
+  e.minor_px = minor;
+  e.events = 100;
+  return e;
+}
+
+Box box_around(const test::DroneSprite& s) {
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (const auto& h : s.hubs) {
+    x0 = std::min(x0, s.cx + h.x() - s.radius_px);
+    x1 = std::max(x1, s.cx + h.x() + s.radius_px);
+    y0 = std::min(y0, s.cy + h.y() - s.radius_px);
+    y1 = std::max(y1, s.cy + h.y() + s.radius_px);
+  }
+  return {x0 - 0.5, y0 - 0.5, x1 - x0 + 1.0, y1 - y0 + 1.0};
+}
+}  // namespace
+
+TEST(Structure, GivenAHeadOnPropellerDiscWhenFittedThenACircleOfTheDiscDiameter) {
+  test::Disc d;
+  d.cx = 400.0;
+  d.cy = 300.0;
+  d.radius_px = 30.0;
+  std::vector<test::Event> ev;
+  test::emit_disc(d, 0, 20000, kW, kH, ev);
+  const StructureResult r = extract(ev, Box::from_centre(400, 300, 70, 70));
+  ASSERT_EQ(r.ellipses.size(), 1u);
+  const RotorEllipse& e = r.ellipses[0];
+  EXPECT_NEAR(e.centre.x(), 400.0, 1.0);
+  EXPECT_NEAR(e.centre.y(), 300.0, 1.0);
+  EXPECT_NEAR(e.major_px, 60.0, 2.0);  // 2 R
+  EXPECT_NEAR(e.minor_px, 60.0, 2.0);
+  EXPECT_GT(e.minor_px / e.major_px, 0.95);
+}
+
+TEST(Structure, GivenADiscWithAQuietHubWhenFittedThenTheOuterRimNotTheHub) {
+  // The motor hub (radius 10 px) is static: no events there. Its rim must not pull the fit in.
+  test::Disc d;
+  d.cx = 400.0;
+  d.cy = 300.0;
+  d.radius_px = 30.0;
+  std::vector<test::Event> ev;
+  test::emit_disc(d, 0, 20000, kW, kH, ev);
+  std::erase_if(ev,
+                [&](const test::Event& e) { return std::hypot(e.x - d.cx, e.y - d.cy) < 10.0; });
+  const StructureResult r = extract(ev, Box::from_centre(400, 300, 70, 70));
+  ASSERT_EQ(r.ellipses.size(), 1u);
+  EXPECT_NEAR(r.ellipses[0].major_px, 60.0, 2.0);
+  EXPECT_NEAR(r.ellipses[0].minor_px, 60.0, 2.0);
+}
+
+TEST(Structure, GivenADiscTiltedBy50DegWhenFittedThenMinorOverMajorIsCosOfTheTilt) {
+  test::Disc d;
+  d.cx = 400.0;
+  d.cy = 300.0;
+  d.radius_px = 40.0;
+  d.tilt_rad = 50.0 * std::numbers::pi / 180.0;
+  std::vector<test::Event> ev;
+  test::emit_disc(d, 0, 20000, kW, kH, ev);
+  const StructureResult r = extract(ev, Box::from_centre(400, 300, 90, 60));
+  ASSERT_EQ(r.ellipses.size(), 1u);
+  const RotorEllipse& e = r.ellipses[0];
+  EXPECT_NEAR(e.major_px, 80.0, 2.5);
+  EXPECT_NEAR(e.minor_px / e.major_px, std::cos(d.tilt_rad), 0.04);  // 0.643
+  // Tilt about the image x axis squeezes the rows: the major axis lies along x.
+  EXPECT_TRUE(e.angle_deg < 5.0 || e.angle_deg > 175.0) << e.angle_deg;
+}
+
+TEST(Structure, GivenFourRotorDiscsSymmetricAboutTheCentreWhenScoredThenHighForFourRotors) {
+  const auto quad = test::DroneSprite::quad(640, 360, 60, 50, 25);
+  std::vector<test::Event> ev;
+  quad.emit(0, 20000, kW, kH, ev);
+  const StructureResult r = extract(ev, box_around(quad));
+  ASSERT_EQ(r.ellipses.size(), 4u);
+  EXPECT_GT(r.symmetry.score, 0.8);
+  EXPECT_EQ(r.symmetry.rotor_count, 4);
+  for (const auto& e : r.ellipses) EXPECT_NEAR(e.major_px, 50.0, 2.5);
+}
+
+TEST(Structure, GivenSixRotorDiscsOnACircleWhenScoredThenHighForSixRotors) {
+  const auto hex = test::DroneSprite::hex(640, 360, 80, 25);
+  std::vector<test::Event> ev;
+  hex.emit(0, 20000, kW, kH, ev);
+  const StructureResult r = extract(ev, box_around(hex));
+  ASSERT_EQ(r.ellipses.size(), 6u);
+  EXPECT_GT(r.symmetry.score, 0.8);
+  EXPECT_EQ(r.symmetry.rotor_count, 6);
+}
+
+TEST(Structure, GivenFourDiscsInAnAsymmetricLayoutWhenScoredThenLow) {
+  test::DroneSprite s;
+  s.cx = 640;
+  s.cy = 360;
+  s.radius_px = 25;
+  s.hubs = {{-70, -50}, {10, -50}, {-70, 50}, {70, 20}};
+  std::vector<test::Event> ev;
+  s.emit(0, 20000, kW, kH, ev);
+  const StructureResult r = extract(ev, box_around(s));
+  ASSERT_EQ(r.ellipses.size(), 4u);
+  EXPECT_LT(r.symmetry.score, 0.2);
+}
+
+TEST(Structure, GivenHandMadeEllipsesWhenScoredThenTheFormulaValues) {
+  const StructureParams p;
+  const Eigen::Vector2d c(100, 100);
+  const RotorEllipse quad[] = {ellipse_at(150, 140), ellipse_at(50, 140), ellipse_at(150, 60),
+                               ellipse_at(50, 60)};
+  auto s = score_symmetry(quad, c, p);
+  EXPECT_NEAR(s.score, 1.0, 1e-12);  // perfect mirrors, equal hub distances, four of four
+  EXPECT_EQ(s.rotor_count, 4);
+  // Half the axes on one ellipse: its pairs score 0.5 x 0.5 = 0.25 in axis similarity.
+  RotorEllipse uneven[] = {quad[0], quad[1], quad[2], quad[3]};
+  uneven[3].major_px = 20.0;
+  uneven[3].minor_px = 20.0;
+  s = score_symmetry(uneven, c, p);
+  EXPECT_NEAR(s.score, (1.0 + 1.0 + 0.25 + 0.25) / 4.0, 1e-12);
+  // Two mirrored halves (discs merged side by side): 2/4 of a quad, or a merged pair.
+  const RotorEllipse halves[] = {ellipse_at(150, 100, 80, 40), ellipse_at(50, 100, 80, 40)};
+  s = score_symmetry(halves, c, p);
+  EXPECT_NEAR(s.score, 1.0, 1e-12);
+  EXPECT_EQ(s.rotor_count, 2);
+  StructureParams strict = p;
+  strict.accept_merged_pairs = false;
+  EXPECT_NEAR(score_symmetry(halves, c, strict).score, 0.5, 1e-12);
+  // A single cluster, or none, has no symmetry.
+  EXPECT_EQ(score_symmetry(std::span(quad).first(1), c, p).score, 0.0);
+  EXPECT_EQ(score_symmetry({}, c, p).score, 0.0);
+}
+
+TEST(Structure, GivenMirroredClustersOffTheBoxCentreWhenScoredThenTheMirrorErrorCounts) {
+  const StructureParams p;  // mirror_sigma 0.25
+  // Pairs mirrored about (100, 100) but scored about (110, 100): every mirror misses by 20 px,
+  // and the hub distances become 56.6 and 72.1 px.
+  const RotorEllipse quad[] = {ellipse_at(150, 140), ellipse_at(50, 140), ellipse_at(150, 60),
+                               ellipse_at(50, 60)};
+  const auto s = score_symmetry(quad, Eigen::Vector2d(110, 100), p);
+  const double r1 = std::hypot(40.0, 40.0), r2 = std::hypot(60.0, 40.0);
+  const double rbar = 0.5 * (r1 + r2);
+  const double pair = std::exp(-std::pow(20.0 / (0.25 * rbar), 2));
+  const double cv = 0.5 * (r2 - r1) / rbar;
+  EXPECT_NEAR(s.score, pair * std::exp(-std::pow(cv / 0.25, 2)), 1e-9);
+}
