@@ -25,3 +25,4 @@ set(MMELOC_EVENT_CODEC_HEADERS
 set(MMELOC_EVENT_CODEC_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include
   CACHE INTERNAL "Public headers of mmeloc_event_codec")
 mmeloc_add_library(NAME event_codec SOURCES ${MMELOC_EVENT_CODEC_SOURCES})
+add_subdirectory(sim)

@@ -1,0 +1,196 @@
+// mmeloc-radar-driver: turns the radar (simulated by default, a DCA1000 raw capture through the
+// host FMCW chain, or the TI demo's UART TLV stream from a serial port or a capture file) into
+// RadarScan frames on DDS. Corrupt input is counted, logged with its byte offset and skipped;
+// the stream resynchronises.
+#include "conversions.hpp"
+
+#include "mmeloc/app/main.hpp"
+#include "mmeloc/app/pacer.hpp"
+#include "mmeloc/dds/health_publisher.hpp"
+#include "mmeloc/dds/node_config.hpp"
+#include "mmeloc/dds/participant.hpp"
+#include "mmeloc/dds/shutdown_signal.hpp"
+#include "mmeloc/dds/topics.hpp"
+#include "mmeloc/geometry/calibration.hpp"
+#include "mmeloc/msg/RadarScanPubSubTypes.h"
+#include "mmeloc/radar_driver/dca1000_reader.hpp"
+#include "mmeloc/radar_driver/fmcw_processor.hpp"
+#include "mmeloc/radar_driver/serial_port.hpp"
+#include "mmeloc/radar_driver/sim_driver_config.hpp"
+#include "mmeloc/radar_driver/sim_source.hpp"
+#include "mmeloc/radar_driver/uart_tlv_parser.hpp"
+#include "mmeloc/scenario/scenario_config.hpp"
+#include "mmeloc/scenario/world.hpp"
+#include "mmeloc/stats/stats.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+using namespace mmeloc;
+namespace mdds = mmeloc::dds;  // Fast DDS declares a global namespace `dds`
+namespace rd = mmeloc::radar_driver;
+
+int main(int argc, char** argv) {
+  return app::run_main("mmeloc-radar-driver", [&] {
+    mdds::ShutdownSignal shutdown;  // first: blocks the signals before any DDS thread starts
+
+    CLI::App cli{"Publish radar scans (simulated, DCA1000 raw, or TI UART) on DDS"};
+    std::string config_file = "config/radar-driver/radar_driver.yaml";
+    std::string pad_file = "config/pads/pad_A.yaml";
+    std::string pacing_override, pad_override, uart_file;
+    double duration_s = 0.0;
+    int domain_override = -1, wait_subscribers = 0;
+    cli.add_option("--config", config_file, "radar-driver YAML");
+    cli.add_option("--pad-config", pad_file, "pad YAML (DDS domain, pad id, QoS file)");
+    cli.add_option("--pacing", pacing_override, "realtime | fast | <rate> (sim and dca1000)");
+    cli.add_option("--duration", duration_s, "seconds of sensor time to publish (0 = all)");
+    cli.add_option("--pad", pad_override, "pad id (overrides the pad file)");
+    cli.add_option("--domain", domain_override, "DDS domain id (overrides the pad file)");
+    cli.add_option("--uart-capture", uart_file,
+                   "replay a TI UART capture file instead of the configured source");
+    cli.add_option("--wait-subscribers", wait_subscribers,
+                   "wait (10 s at most) for this many readers before publishing");
+    try {
+      cli.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return static_cast<app::ExitCode>(cli.exit(e) == 0 ? 0 : 2);
+    }
+
+    const rd::RadarDriverConfig cfg = rd::load_radar_driver_config(config_file);
+    mdds::NodeDdsConfig dds_cfg = mdds::load_node_dds_config(pad_file);
+    if (!pad_override.empty()) dds_cfg.pad_id = pad_override;
+    if (domain_override >= 0) dds_cfg.domain_id = domain_override;
+    std::string partition;
+    try {
+      partition = dds_cfg.partition();
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "mmeloc-radar-driver: --pad: %s\n", e.what());
+      return app::ExitCode::kConfigError;
+    }
+    const rd::ChirpConfig chirp = rd::load_chirp_config(cfg.chirp_cfg);
+    const geometry::Calibration calibration = geometry::load_calibration(cfg.calibration);
+    app::PacingParams pacing;
+    if (cfg.source == rd::RadarSourceKind::kSim && !cfg.sim.realtime) {
+      pacing.mode = app::PacingParams::Mode::kFast;
+    }
+    if (!pacing_override.empty()) pacing = app::pacing_from_string(pacing_override);
+    const rd::RadarSourceKind source = uart_file.empty() ? cfg.source : rd::RadarSourceKind::kUart;
+
+    mdds::Participant participant(dds_cfg.participant("radar-driver"));
+    auto writer = participant.make_writer<msg::RadarScanPubSubType>(
+        mdds::topics::kRadar, mdds::profiles::kSensorStream, partition);
+    mdds::HealthPublisher health(participant,
+                                 {.service = "radar-driver", .pad_id = dds_cfg.pad_id,
+                                  .instance = "radar-driver"},
+                                 partition);
+    health.add_output(writer);
+    health.start();
+    health.set_status(msg::HEALTH_OK, std::string("source ") + rd::to_string(source));
+    if (wait_subscribers > 0 &&
+        !writer.wait_for_matched(wait_subscribers, std::chrono::seconds(10))) {
+      spdlog::warn("radar-driver: {} subscriber(s) not matched after 10 s", wait_subscribers);
+    }
+
+    rd::ScanCounters counters;
+    msg::RadarScan scan;
+    std::uint64_t seq = 0;
+    app::Pacer pacer(pacing);
+    bool stopped = false;
+    const auto limit_ns = static_cast<std::int64_t>(std::llround(duration_s * 1e9));
+    std::int64_t first_stamp_ns = -1;
+    // Publishes one frame; `paced` frames wait for their own time (files and the simulator),
+    // live UART frames go out as they arrive.
+    auto publish = [&](const rd::RadarFrame& frame, bool paced) {
+      if (stopped) return;
+      if (first_stamp_ns < 0) first_stamp_ns = frame.stamp_ns;
+      if (limit_ns > 0 && frame.stamp_ns - first_stamp_ns >= limit_ns) {
+        stopped = true;
+        return;
+      }
+      if (paced) {
+        const std::int64_t complete_ns =
+            frame.stamp_ns + static_cast<std::int64_t>(std::llround(chirp.frame_period_s * 1e9));
+        if (const auto due = pacer.due(complete_ns); due && shutdown.wait_until(*due)) {
+          stopped = true;
+          return;
+        }
+      }
+      const std::int64_t complete = stats::monotonic_ns();
+      rd::to_msg(frame, chirp, counters, dds_cfg.pad_id, seq++, scan);
+      scan.header().t_source_complete_ns(complete);
+      scan.header().t_driver_out_ns(stats::monotonic_ns());
+      if (!writer.publish(scan)) health.count_error();
+      if (shutdown.requested()) stopped = true;
+    };
+
+    rd::RadarFrame frame;
+    if (source == rd::RadarSourceKind::kSim) {
+      const scenario::World world(scenario::load_scenario(cfg.sim.scenario), cfg.sim.seed);
+      rd::SimulatedRadarSource sim(world, calibration, chirp,
+                                   rd::load_processing_params(cfg.processing), cfg.sim.params,
+                                   cfg.sim.seed,
+                                   static_cast<std::int64_t>(std::llround(cfg.sim.start_time_s * 1e9)));
+      std::vector<rd::PointLabel> labels;
+      while (!stopped && sim.next(frame, labels)) publish(frame, true);
+    } else if (source == rd::RadarSourceKind::kDca1000) {
+      rd::Dca1000Reader reader(cfg.dca1000.file, rd::dca1000_layout(chirp));
+      rd::FmcwProcessor chain(chirp, calibration.radar, rd::load_processing_params(cfg.processing));
+      rd::RadarCube cube(chain.input_shape());
+      const auto period_ns = static_cast<std::int64_t>(std::llround(chirp.frame_period_s * 1e9));
+      std::int64_t k = 0;
+      while (!stopped) {
+        if (!reader.read_frame(cube)) {
+          if (!cfg.dca1000.loop || reader.num_frames() == 0) break;
+          reader.seek_frame(0);
+          continue;
+        }
+        cube.stamp_ns = k++ * period_ns;  // a capture has no clock: frame index x period
+        chain.process(cube, frame);
+        publish(frame, true);
+      }
+    } else {
+      // TI demo UART stream: a capture file (replayed as fast as it parses; its frames carry no
+      // host time, so they are stamped on arrival here) or the live data port.
+      rd::UartTlvParser parser(
+          [&](const rd::RadarFrame& f) {
+            rd::RadarFrame stamped = f;
+            stamped.stamp_ns = stats::monotonic_ns();
+            publish(stamped, false);
+          },
+          [&](const rd::UartParseError& e) {
+            ++counters.parse_errors_total;
+            if (e.frame_dropped) ++counters.frames_dropped_total;
+            health.count_skip();
+            spdlog::warn("radar-driver: UART {} at byte {}: {}", rd::to_string(e.kind), e.offset,
+                         e.detail);
+          });
+      std::vector<std::uint8_t> buffer(1 << 16);
+      const std::string path = uart_file.empty() ? cfg.uart.data_device : uart_file;
+      if (std::filesystem::is_regular_file(path)) {
+        std::ifstream in(path, std::ios::binary);
+        while (!stopped && in) {
+          in.read(reinterpret_cast<char*>(buffer.data()), static_cast<std::streamsize>(buffer.size()));
+          parser.feed({buffer.data(), static_cast<std::size_t>(in.gcount())});
+        }
+      } else {
+        rd::SerialPort port(path, cfg.uart.data_baud);
+        while (!stopped && !shutdown.requested()) {
+          const std::size_t n = port.read(buffer, std::chrono::milliseconds(100));
+          parser.feed({buffer.data(), n});
+        }
+      }
+      parser.finish();
+    }
+    health.stop();
+    std::printf("radar-driver: published %llu scans, %llu parse errors (%s)\n",
+                static_cast<unsigned long long>(seq),
+                static_cast<unsigned long long>(counters.parse_errors_total),
+                shutdown.requested() ? "stopped by signal" : "source complete");
+    return app::ExitCode::kOk;
+  });
+}
