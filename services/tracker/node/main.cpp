@@ -1,0 +1,140 @@
+// mmeloc-tracker: CCT as a DDS service. Subscribes to the pad's EventPacket and RadarScan topics,
+// finds the landing drone in both, and publishes DroneMeasurement (one per event slice in which it
+// is tracked) and ObjectTrackArray (every tracked object, for monitoring).
+#include "conversions.hpp"
+
+#include "mmeloc/app/main.hpp"
+#include "mmeloc/dds/health_publisher.hpp"
+#include "mmeloc/dds/node_config.hpp"
+#include "mmeloc/dds/participant.hpp"
+#include "mmeloc/dds/shutdown_signal.hpp"
+#include "mmeloc/dds/topics.hpp"
+#include "mmeloc/geometry/calibration.hpp"
+#include "mmeloc/msg/DroneMeasurementPubSubTypes.h"
+#include "mmeloc/msg/EventPacketPubSubTypes.h"
+#include "mmeloc/msg/ObjectTrackPubSubTypes.h"
+#include "mmeloc/msg/RadarScanPubSubTypes.h"
+#include "mmeloc/stats/stats.hpp"
+#include "mmeloc/tracker/cct.hpp"
+#include "mmeloc/tracker/params.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <cstdio>
+#include <mutex>
+
+using namespace mmeloc;
+namespace mdds = mmeloc::dds;  // Fast DDS declares a global namespace `dds`
+
+int main(int argc, char** argv) {
+  return app::run_main("mmeloc-tracker", [&] {
+    mdds::ShutdownSignal shutdown;  // first: blocks the signals before any DDS thread starts
+
+    CLI::App cli{"CCT: find and track the landing drone in events and radar"};
+    std::string config_file = "config/tracker/tracker.yaml";
+    std::string calibration_file = "config/calibration/pad_default.yaml";
+    std::string pad_file = "config/pads/pad_A.yaml";
+    std::string pad_override;
+    int domain_override = -1;
+    cli.add_option("--config", config_file, "tracker YAML");
+    cli.add_option("--calibration", calibration_file, "pad calibration YAML");
+    cli.add_option("--pad-config", pad_file, "pad YAML (DDS domain, pad id, QoS file)");
+    cli.add_option("--pad", pad_override, "pad id (overrides the pad file)");
+    cli.add_option("--domain", domain_override, "DDS domain id (overrides the pad file)");
+    try {
+      cli.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return static_cast<app::ExitCode>(cli.exit(e) == 0 ? 0 : 2);
+    }
+
+    const tracker::Params params = tracker::load_params(config_file);
+    const geometry::Calibration calibration = geometry::load_calibration(calibration_file);
+    mdds::NodeDdsConfig dds_cfg = mdds::load_node_dds_config(pad_file);
+    if (!pad_override.empty()) dds_cfg.pad_id = pad_override;
+    if (domain_override >= 0) dds_cfg.domain_id = domain_override;
+    std::string partition;
+    try {
+      partition = dds_cfg.partition();
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "mmeloc-tracker: --pad: %s\n", e.what());
+      return app::ExitCode::kConfigError;
+    }
+
+    tracker::Cct cct(params, calibration);
+    std::mutex cct_mutex;  // the event and radar callbacks run on different DDS threads
+    std::atomic<std::uint64_t> measurements{0};
+
+    mdds::Participant participant(dds_cfg.participant("tracker"));
+    auto measurement_writer = participant.make_writer<msg::DroneMeasurementPubSubType>(
+        mdds::topics::kDroneMeasurement, mdds::profiles::kEstimate, partition);
+    auto tracks_writer = participant.make_writer<msg::ObjectTrackArrayPubSubType>(
+        mdds::topics::kObjectTracks, mdds::profiles::kEstimate, partition);
+    std::uint64_t measurement_seq = 0, tracks_seq = 0;
+    msg::DroneMeasurement out;
+    msg::ObjectTrackArray tracks_out;
+
+    auto publish = [&](const tracker::DroneMeasurement& m, const msg::Header& trigger,
+                       std::int64_t t_in) {
+      tracker::to_msg(m, out);
+      out.header() = trigger;  // carries the driver's stage stamps
+      out.header().frame_id("E");
+      out.header().stamp_ns(m.event_stamp_ns);
+      out.header().seq(measurement_seq++);
+      out.header().t_tracker_in_ns(t_in);
+      out.header().t_tracker_out_ns(stats::monotonic_ns());
+      measurement_writer.publish(out);
+      measurements.fetch_add(1);
+    };
+
+    std::vector<event_driver::Event> events;
+    std::vector<radar_driver::RadarPoint> points;
+    auto events_reader = participant.make_reader<msg::EventPacketPubSubType>(
+        mdds::topics::kEvents, mdds::profiles::kSensorStreamLarge, partition,
+        [&](const msg::EventPacket& packet, const mdds::SampleMeta&) {
+          const std::int64_t t_in = stats::monotonic_ns();
+          std::lock_guard lock(cct_mutex);
+          tracker::from_msg(packet, events);
+          const auto m = cct.feed_events(events, packet.slice_end_ns());
+          if (m) publish(*m, packet.header(), t_in);
+          tracker::to_msg(cct.tracks(), tracks_out);
+          tracks_out.header() = packet.header();
+          tracks_out.header().seq(tracks_seq++);
+          tracks_out.header().t_tracker_in_ns(t_in);
+          tracks_out.header().t_tracker_out_ns(stats::monotonic_ns());
+          tracks_writer.publish(tracks_out);
+        });
+    auto radar_reader = participant.make_reader<msg::RadarScanPubSubType>(
+        mdds::topics::kRadar, mdds::profiles::kSensorStream, partition,
+        [&](const msg::RadarScan& scan, const mdds::SampleMeta&) {
+          const std::int64_t t_in = stats::monotonic_ns();
+          std::lock_guard lock(cct_mutex);
+          tracker::from_msg(scan, points);
+          // A measurement from radar alone comes only while the events are silent.
+          const auto m = cct.feed_radar(scan.header().stamp_ns(), points);
+          if (m) publish(*m, scan.header(), t_in);
+        });
+
+    mdds::HealthPublisher health(participant,
+                                 {.service = "tracker", .pad_id = dds_cfg.pad_id,
+                                  .instance = "tracker"},
+                                 partition);
+    health.add_input(events_reader);
+    health.add_input(radar_reader);
+    health.add_output(measurement_writer);
+    health.add_output(tracks_writer);
+    health.add_counter("measurements", [&] { return measurements.load(); });
+    health.start();
+    health.set_status(msg::HEALTH_OK, "tracking");
+    spdlog::info("tracker: pad {} running", dds_cfg.pad_id);
+
+    shutdown.wait();
+    health.stop();
+    std::printf("tracker: %llu event packets and %llu radar scans in, %llu measurements out\n",
+                static_cast<unsigned long long>(events_reader.counters().received),
+                static_cast<unsigned long long>(radar_reader.counters().received),
+                static_cast<unsigned long long>(measurements.load()));
+    return app::ExitCode::kOk;
+  });
+}
