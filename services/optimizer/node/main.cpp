@@ -1,0 +1,141 @@
+// mmeloc-optimizer: GAJO (services/optimizer/core) on DDS. Subscribes the tracker's
+// DroneMeasurement and the drone's ImuSample, publishes one DroneLocation per measurement.
+// A measurement or IMU sample with a NaN or absurd value is counted, logged and skipped.
+#include "mmeloc/app/main.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <cstdio>
+#include <mutex>
+
+#include "conversions.hpp"
+#include "mmeloc/dds/health_publisher.hpp"
+#include "mmeloc/dds/node_config.hpp"
+#include "mmeloc/dds/participant.hpp"
+#include "mmeloc/dds/shutdown_signal.hpp"
+#include "mmeloc/dds/topics.hpp"
+#include "mmeloc/geometry/calibration.hpp"
+#include "mmeloc/msg/DroneLocationPubSubTypes.h"
+#include "mmeloc/msg/DroneMeasurementPubSubTypes.h"
+#include "mmeloc/msg/ImuSamplePubSubTypes.h"
+#include "mmeloc/optimizer/gajo.hpp"
+#include "mmeloc/optimizer/params.hpp"
+#include "mmeloc/stats/stats.hpp"
+
+using namespace mmeloc;
+namespace mdds = mmeloc::dds;  // Fast DDS declares a global namespace `dds`
+namespace opt = mmeloc::optimizer;
+
+int main(int argc, char** argv) {
+  return app::run_main("mmeloc-optimizer", [&] {
+    mdds::ShutdownSignal shutdown;  // first: blocks the signals before any DDS thread starts
+
+    CLI::App cli{"Locate the drone (GAJO) from the tracker's measurements and the IMU on DDS"};
+    std::string config_file = "config/optimizer/optimizer.yaml";
+    std::string pad_file = "config/pads/pad_A.yaml";
+    std::string calibration_file = "config/calibration/pad_default.yaml";
+    std::string pad_override;
+    int domain_override = -1;
+    cli.add_option("--config", config_file, "optimizer YAML (GAJO parameters)");
+    cli.add_option("--pad-config", pad_file, "pad YAML (DDS domain, pad id, QoS file)");
+    cli.add_option("--calibration", calibration_file, "pad calibration YAML");
+    cli.add_option("--pad", pad_override, "pad id (overrides the pad file)");
+    cli.add_option("--domain", domain_override, "DDS domain id (overrides the pad file)");
+    try {
+      cli.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return static_cast<app::ExitCode>(cli.exit(e) == 0 ? 0 : 2);
+    }
+
+    const opt::Params params = opt::load_params(config_file);
+    const geometry::Calibration calibration = geometry::load_calibration(calibration_file);
+    mdds::NodeDdsConfig dds_cfg = mdds::load_node_dds_config(pad_file);
+    if (!pad_override.empty()) dds_cfg.pad_id = pad_override;
+    if (domain_override >= 0) dds_cfg.domain_id = domain_override;
+    std::string partition;
+    try {
+      partition = dds_cfg.partition();
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "mmeloc-optimizer: --pad: %s\n", e.what());
+      return app::ExitCode::kConfigError;
+    }
+
+    // State shared by the listener threads; declared before the readers so that it outlives
+    // them (a reader's destructor waits for its listener calls).
+    std::mutex mutex;  // guards gajo, location, seq
+    opt::Gajo gajo(params, calibration);
+    msg::DroneLocation location;
+    std::uint64_t seq = 0;
+    std::atomic<std::uint64_t> measurements_in{0}, locations_out{0}, skipped{0}, imu_in{0};
+
+    mdds::Participant participant(dds_cfg.participant("optimizer"));
+    auto writer = participant.make_writer<msg::DroneLocationPubSubType>(
+        mdds::topics::kDroneLocation, mdds::profiles::kEstimate, partition);
+    mdds::HealthPublisher health(
+        participant, {.service = "optimizer", .pad_id = dds_cfg.pad_id, .instance = "optimizer"},
+        partition);
+
+    auto measurement_reader = participant.make_reader<msg::DroneMeasurementPubSubType>(
+        mdds::topics::kDroneMeasurement, mdds::profiles::kEstimate, partition,
+        [&](const msg::DroneMeasurement& in, const mdds::SampleMeta&) {
+          const std::int64_t t_in = stats::monotonic_ns();
+          measurements_in.fetch_add(1, std::memory_order_relaxed);
+          opt::Measurement m;
+          if (const std::string why = opt::from_msg(in, m); !why.empty()) {
+            skipped.fetch_add(1, std::memory_order_relaxed);
+            health.count_skip();
+            spdlog::warn("optimizer: measurement seq {} skipped: {}", in.header().seq(), why);
+            return;
+          }
+          std::lock_guard<std::mutex> lock(mutex);
+          const opt::Location out = gajo.feed_measurement(m);
+          opt::to_msg(out, in.header(), dds_cfg.pad_id, seq, location);
+          location.header().t_optimizer_in_ns(t_in);
+          location.header().t_optimizer_out_ns(stats::monotonic_ns());
+          if (writer.publish(location)) {
+            ++seq;
+            locations_out.fetch_add(1, std::memory_order_relaxed);
+          } else {
+            health.count_error();
+          }
+        });
+    auto imu_reader = participant.make_reader<msg::ImuSamplePubSubType>(
+        mdds::topics::kImu, mdds::profiles::kSensorStream, partition,
+        [&](const msg::ImuSample& in, const mdds::SampleMeta&) {
+          opt::ImuSample s;
+          std::string why;
+          if (!opt::from_msg(in, s, why)) {
+            skipped.fetch_add(1, std::memory_order_relaxed);
+            health.count_skip();
+            spdlog::warn("optimizer: IMU seq {} skipped: {}", in.header().seq(), why);
+            return;
+          }
+          imu_in.fetch_add(1, std::memory_order_relaxed);
+          std::lock_guard<std::mutex> lock(mutex);
+          gajo.feed_imu(s);
+        });
+
+    health.add_input(measurement_reader);
+    health.add_input(imu_reader);
+    health.add_output(writer);
+    health.start();
+    health.set_status(msg::HEALTH_OK, "running");
+
+    shutdown.wait();
+
+    health.stop();
+    // Delete the readers (no callback runs after this) so that the counts below are final.
+    measurement_reader = {};
+    imu_reader = {};
+    std::printf(
+        "optimizer: %llu measurements in, %llu locations out, %llu skipped, "
+        "%llu IMU samples (stopped by signal %d)\n",
+        static_cast<unsigned long long>(measurements_in.load()),
+        static_cast<unsigned long long>(locations_out.load()),
+        static_cast<unsigned long long>(skipped.load()),
+        static_cast<unsigned long long>(imu_in.load()), shutdown.signal_number());
+    return app::ExitCode::kOk;
+  });
+}
