@@ -1,10 +1,6 @@
 # libFuzzer targets for the event codec. The main build uses g++, so the fuzzers are compiled by
 # clang++ straight from the core's sources with -fsanitize=fuzzer,address,undefined. Without a
 # clang that links libFuzzer the tests still exist and report "skipped" (exit 77).
-if(TARGET mmeloc_event_codec_fuzz_seeds)
-  return()  # added already (this folder is reached from tests/unit/event-driver-codec)
-endif()
-
 set(MMELOC_FUZZ_SECONDS 20 CACHE STRING "Run time of each event-codec fuzz test [s]")
 
 mmeloc_add_executable(NAME mmeloc_event_codec_fuzz_seeds SOURCES seeds.cpp LINK mmeloc::event_codec)

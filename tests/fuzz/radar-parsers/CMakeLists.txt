@@ -2,10 +2,6 @@
 # build uses g++, so the fuzzers are compiled by clang++ straight from the parsers' sources (which
 # need the standard library only) with -fsanitize=fuzzer,address,undefined. Without a clang that
 # links libFuzzer the tests still exist and report "skipped" (exit 77).
-if(TARGET mmeloc_radar_fuzz_seeds)
-  return()  # added already (this folder is reached from tests/unit/radar-driver-core)
-endif()
-
 set(MMELOC_RADAR_FUZZ_SECONDS 20 CACHE STRING "Run time of each radar-parser fuzz test [s]")
 
 mmeloc_add_executable(NAME mmeloc_radar_fuzz_seeds SOURCES seeds.cpp LINK mmeloc::radar_core)
