@@ -66,3 +66,11 @@ modalities:
   radar_timeout_s: 0.1         # [s] no new radar scan for this long: status without radar
   lost_timeout_s: 1.0          # [s] no usable measurement for this long: Lost, track restarts
   radar_max_age_s: 0.02        # [s] radar scan further than this from the measurement is ignored
+
+output:
+  # When the tracker stops (both sensors silent, or the tracker itself down) the flight controller
+  # still needs a location stream: after predict_after_s without a measurement the node publishes
+  # constant-velocity predictions (growing covariance, status Degraded) at predict_rate_hz, until
+  # lost_timeout_s makes the track Lost; one Lost output is published and then it waits.
+  predict_after_s: 0.02        # [s] about 3 measurement periods at the slowest 150 Hz tracker
+  predict_rate_hz: 200.0       # [Hz] above the flight controller's 150 Hz

@@ -11,6 +11,7 @@ mmeloc_add_library(NAME optimizer_core
     src/short_term.cpp
     src/imu.cpp
     src/gajo.cpp
+    src/prediction_timer.cpp
     src/ceres_window.cpp
   PUBLIC_LINK Eigen3::Eigen mmeloc::geometry mmeloc::config mmeloc::stats
   PRIVATE_LINK Ceres::ceres)

@@ -1,6 +1,8 @@
 // mmeloc-optimizer: GAJO (services/optimizer/core) on DDS. Subscribes the tracker's
 // DroneMeasurement and the drone's ImuSample, publishes one DroneLocation per measurement.
-// A measurement or IMU sample with a NaN or absurd value is counted, logged and skipped.
+// A measurement or IMU sample with a NaN or absurd value is counted, logged and skipped. When
+// measurements stop, a timer thread keeps the output flowing with predictions (PredictionTimer)
+// until the track is Lost.
 #include "mmeloc/app/main.hpp"
 
 #include <spdlog/spdlog.h>
@@ -9,6 +11,7 @@
 #include <atomic>
 #include <cstdio>
 #include <mutex>
+#include <thread>
 
 #include "conversions.hpp"
 #include "mmeloc/dds/health_publisher.hpp"
@@ -22,6 +25,7 @@
 #include "mmeloc/msg/ImuSamplePubSubTypes.h"
 #include "mmeloc/optimizer/gajo.hpp"
 #include "mmeloc/optimizer/params.hpp"
+#include "mmeloc/optimizer/prediction_timer.hpp"
 #include "mmeloc/stats/stats.hpp"
 
 using namespace mmeloc;
@@ -64,11 +68,13 @@ int main(int argc, char** argv) {
 
     // State shared by the listener threads; declared before the readers so that it outlives
     // them (a reader's destructor waits for its listener calls).
-    std::mutex mutex;  // guards gajo, location, seq
+    std::mutex mutex;  // guards gajo, timer, location, seq
     opt::Gajo gajo(params, calibration);
+    opt::PredictionTimer timer(params.output);
     msg::DroneLocation location;
     std::uint64_t seq = 0;
-    std::atomic<std::uint64_t> measurements_in{0}, locations_out{0}, skipped{0}, imu_in{0};
+    std::atomic<std::uint64_t> measurements_in{0}, locations_out{0}, predictions_out{0},
+        skipped{0}, imu_in{0};
 
     mdds::Participant participant(dds_cfg.participant("optimizer"));
     auto writer = participant.make_writer<msg::DroneLocationPubSubType>(
@@ -76,6 +82,21 @@ int main(int argc, char** argv) {
     mdds::HealthPublisher health(
         participant, {.service = "optimizer", .pad_id = dds_cfg.pad_id, .instance = "optimizer"},
         partition);
+
+    // Publishes `out` (caller holds `mutex`); `input` is the triggering measurement's header.
+    auto publish = [&](const opt::Location& out, const msg::Header& input, std::int64_t t_in) {
+      opt::to_msg(out, input, dds_cfg.pad_id, seq, location);
+      location.header().t_optimizer_in_ns(t_in);
+      const std::int64_t t_out = stats::monotonic_ns();
+      location.header().t_optimizer_out_ns(t_out);
+      timer.on_output(out.status, t_out);
+      if (!writer.publish(location)) {
+        health.count_error();
+        return false;
+      }
+      ++seq;
+      return true;
+    };
 
     auto measurement_reader = participant.make_reader<msg::DroneMeasurementPubSubType>(
         mdds::topics::kDroneMeasurement, mdds::profiles::kEstimate, partition,
@@ -90,15 +111,9 @@ int main(int argc, char** argv) {
             return;
           }
           std::lock_guard<std::mutex> lock(mutex);
-          const opt::Location out = gajo.feed_measurement(m);
-          opt::to_msg(out, in.header(), dds_cfg.pad_id, seq, location);
-          location.header().t_optimizer_in_ns(t_in);
-          location.header().t_optimizer_out_ns(stats::monotonic_ns());
-          if (writer.publish(location)) {
-            ++seq;
+          timer.on_measurement(m.stamp_ns, t_in);
+          if (publish(gajo.feed_measurement(m), in.header(), t_in)) {
             locations_out.fetch_add(1, std::memory_order_relaxed);
-          } else {
-            health.count_error();
           }
         });
     auto imu_reader = participant.make_reader<msg::ImuSamplePubSubType>(
@@ -123,18 +138,48 @@ int main(int argc, char** argv) {
     health.start();
     health.set_status(msg::HEALTH_OK, "running");
 
+    // Predictions while measurements are missing: polls at the prediction period.
+    std::jthread prediction_thread([&](std::stop_token stop) {
+      const msg::Header no_input{};  // a prediction has no triggering measurement
+      // A fixed schedule (not sleep-per-tick) so that the rate does not drift below the target.
+      const auto period = std::chrono::nanoseconds(timer.period_ns());
+      auto next = std::chrono::steady_clock::now();
+      while (!stop.stop_requested()) {
+        next += period;
+        std::this_thread::sleep_until(next);
+        if (std::chrono::steady_clock::now() - next > 10 * period) {
+          next = std::chrono::steady_clock::now();  // after a long stall: no burst of catch-ups
+        }
+        std::lock_guard<std::mutex> lock(mutex);
+        const std::int64_t now = stats::monotonic_ns();
+        const auto stamp = timer.due(now);
+        if (!stamp) continue;
+        const opt::Location out = gajo.predict(*stamp);
+        if (publish(out, no_input, now)) {
+          predictions_out.fetch_add(1, std::memory_order_relaxed);
+          if (out.status == opt::Status::Lost) {
+            spdlog::warn("optimizer: no measurement for {:.2f} s: track lost",
+                         params.modalities.lost_timeout_s);
+          }
+        }
+      }
+    });
+
     shutdown.wait();
 
+    prediction_thread.request_stop();
+    prediction_thread.join();
     health.stop();
     // Delete the readers (no callback runs after this) so that the counts below are final.
     measurement_reader = {};
     imu_reader = {};
     std::printf(
         "optimizer: %llu measurements in, %llu locations out, %llu skipped, "
-        "%llu IMU samples (stopped by signal %d)\n",
+        "%llu predictions, %llu IMU samples (stopped by signal %d)\n",
         static_cast<unsigned long long>(measurements_in.load()),
         static_cast<unsigned long long>(locations_out.load()),
         static_cast<unsigned long long>(skipped.load()),
+        static_cast<unsigned long long>(predictions_out.load()),
         static_cast<unsigned long long>(imu_in.load()), shutdown.signal_number());
     return app::ExitCode::kOk;
   });

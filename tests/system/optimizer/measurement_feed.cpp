@@ -4,7 +4,10 @@
 // range/direction from the radar origin t_ER = (0.06, 0, -0.01), R_ER = I, radar scans at a third
 // of the measurement rate with U_E between consecutive scans), optionally one NaN measurement, and
 // subscribes to DroneLocation. Exits 0 only when every valid measurement produced a location and
-// the last location is within --tolerance of the truth at its stamp.
+// the last location is within --tolerance of the truth at its stamp, and, with --silence S, when
+// the predictions the optimizer publishes after the feed stops follow the line (the constant-
+// velocity prediction of a straight line is the line), carry growing covariance and end in
+// exactly one Lost output.
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 #include <chrono>
@@ -12,6 +15,7 @@
 #include <cstdio>
 #include <limits>
 #include <mutex>
+#include <vector>
 #include <thread>
 
 #include "mmeloc/dds/participant.hpp"
@@ -37,13 +41,60 @@ Eigen::Vector3d truth(std::int64_t stamp_ns) {
   return kP0 + kVel * (static_cast<double>(stamp_ns - kT0Ns) * 1e-9);
 }
 
+double trace(const msg::DroneLocation& l) {
+  return l.covariance_W()[0] + l.covariance_W()[4] + l.covariance_W()[8];
+}
+
+// The predictions after the last measurement `last`: stamps after it and increasing; positions on
+// the truth line (within the tolerance plus 5 cm per second of extrapolation, for the velocity
+// estimate's error); covariance growing; exactly one Lost, the last one, both modalities stale
+// before it. Prints the prediction rate (not asserted: the machine is shared).
+bool check_predictions(const std::vector<msg::DroneLocation>& predicted,
+                       const msg::DroneLocation& last, double tolerance_m) {
+  auto fail = [](const char* what, std::size_t k) {
+    std::fprintf(stderr, "measurement-feed: prediction %zu: %s\n", k, what);
+    return false;
+  };
+  if (predicted.size() < 3) return fail("fewer than 3 predictions after the feed", predicted.size());
+  std::int64_t previous_stamp = last.header().stamp_ns();
+  double previous_trace = trace(last);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < predicted.size(); ++k) {
+    const auto& p = predicted[k];
+    const bool is_last = k + 1 == predicted.size();
+    if (p.header().stamp_ns() <= previous_stamp) return fail("stamp not increasing", k);
+    if ((p.status() == msg::LOCATION_LOST) != is_last) return fail("Lost is not exactly the last", k);
+    if (is_last) break;  // Lost carries the last estimate, not a prediction
+    const double dt = static_cast<double>(p.header().stamp_ns() - last.header().stamp_ns()) * 1e-9;
+    const Eigen::Vector3d t_ED{p.t_ED()[0], p.t_ED()[1], p.t_ED()[2]};
+    const double error = (t_ED - truth(p.header().stamp_ns())).norm();
+    worst = std::max(worst, error);
+    if (!(error <= tolerance_m + 0.05 * dt)) return fail("off the line", k);
+    if (!(trace(p) >= previous_trace)) return fail("covariance shrank", k);
+    previous_stamp = p.header().stamp_ns();
+    previous_trace = trace(p);
+  }
+  const auto& before_lost = predicted[predicted.size() - 2];
+  if (before_lost.status() != msg::LOCATION_DEGRADED) {
+    return fail("last prediction before Lost is not Degraded", predicted.size() - 2);
+  }
+  const double span_s =
+      static_cast<double>(before_lost.header().stamp_ns() - last.header().stamp_ns()) * 1e-9;
+  std::printf(
+      "measurement-feed: %zu predictions over %.3f s (%.0f Hz), worst error %.4f m, final "
+      "covariance trace %.3g m^2, then Lost\n",
+      predicted.size(), span_s, static_cast<double>(predicted.size() - 1) / span_s, worst,
+      trace(before_lost));
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App cli{"Publish synthetic DroneMeasurements and check the DroneLocations"};
   std::string pad = "T4", profile{mdds::profiles::kParticipantLocal};
   int domain = 0, count = 300, nan_at = -1;
-  double rate_hz = 150.0, tolerance_m = 0.05, wait_s = 10.0, settle_s = 1.0;
+  double rate_hz = 150.0, tolerance_m = 0.05, wait_s = 10.0, settle_s = 1.0, silence_s = 0.0;
   cli.add_option("--pad", pad, "pad id");
   cli.add_option("--domain", domain, "DDS domain id");
   cli.add_option("--participant-profile", profile, "participant profile");
@@ -55,6 +106,9 @@ int main(int argc, char** argv) {
   cli.add_option("--settle", settle_s,
                  "[s] pause after matching: the far side's discovery can lag ours, and a sample "
                  "written before it completes is lost");
+  cli.add_option("--silence", silence_s,
+                 "[s] after the feed, listen this long and check the optimizer's predictions "
+                 "(must exceed its lost timeout); 0 = do not");
   CLI11_PARSE(cli, argc, argv);
 
   try {
@@ -64,14 +118,20 @@ int main(int argc, char** argv) {
     auto writer = participant.make_writer<msg::DroneMeasurementPubSubType>(
         mdds::topics::kDroneMeasurement, mdds::profiles::kEstimate, partition);
     std::mutex mutex;
-    msg::DroneLocation last;
+    msg::DroneLocation last;                    // newest location for a measurement
+    std::vector<msg::DroneLocation> predicted;  // window 0: no measurement, since `last`
     std::uint64_t received = 0;
     auto reader = participant.make_reader<msg::DroneLocationPubSubType>(
         mdds::topics::kDroneLocation, mdds::profiles::kEstimate, partition,
         [&](const msg::DroneLocation& l, const mdds::SampleMeta&) {
           std::lock_guard<std::mutex> lock(mutex);
-          last = l;
-          ++received;
+          if (l.window_size() == 0) {
+            predicted.push_back(l);
+          } else {  // predictions published during a stall of the feed itself do not count
+            predicted.clear();
+            last = l;
+            ++received;
+          }
         });
     const auto wait =
         std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(wait_s));
@@ -146,11 +206,20 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_until(next);
     }
 
-    if (!reader.wait_for_received(static_cast<std::uint64_t>(count), wait)) {
-      std::fprintf(stderr, "measurement-feed: %llu of %d locations received\n",
-                   static_cast<unsigned long long>(reader.counters().received), count);
-      return 1;
+    const auto deadline = std::chrono::steady_clock::now() + wait;
+    for (;;) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (received >= static_cast<std::uint64_t>(count)) break;
+      }
+      if (std::chrono::steady_clock::now() > deadline) {
+        std::fprintf(stderr, "measurement-feed: %llu of %d locations received\n",
+                     static_cast<unsigned long long>(received), count);
+        return 1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
+    if (silence_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(silence_s));
     std::lock_guard<std::mutex> lock(mutex);
     const Eigen::Vector3d t_ED{last.t_ED()[0], last.t_ED()[1], last.t_ED()[2]};
     const Eigen::Vector3d expected = truth(last.header().stamp_ns());
@@ -179,6 +248,7 @@ int main(int argc, char** argv) {
                    tolerance_m);
       return 1;
     }
+    if (silence_s > 0) return check_predictions(predicted, last, tolerance_m) ? 0 : 1;
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "measurement-feed: %s\n", e.what());

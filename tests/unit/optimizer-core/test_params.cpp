@@ -63,6 +63,8 @@ TEST(OptimizerParams, GivenShippedFileWhenLoadedThenValuesAreTheDocumentedOnes) 
   EXPECT_DOUBLE_EQ(p.window.relinearise_weight_tolerance, 1e-5);
   EXPECT_DOUBLE_EQ(p.imu.velocity_baseline_s, 0.2);
   EXPECT_DOUBLE_EQ(p.modalities.lost_timeout_s, 1.0);
+  EXPECT_DOUBLE_EQ(p.output.predict_after_s, 0.02);
+  EXPECT_DOUBLE_EQ(p.output.predict_rate_hz, 200.0);
 }
 
 TEST(OptimizerParams, GivenShippedTextWhenParsedAsStringThenNoError) {
@@ -93,4 +95,9 @@ TEST(OptimizerParams, GivenUnknownLossThenErrorNamesIt) {
 TEST(OptimizerParams, GivenLostTimeoutShorterThanRadarTimeoutThenError) {
   const auto text = replace(shipped_text(), "lost_timeout_s: 1.0", "lost_timeout_s: 0.05");
   EXPECT_NE(error_of(text).find("lost_timeout_s"), std::string::npos) << error_of(text);
+}
+
+TEST(OptimizerParams, GivenPredictAfterLongerThanLostTimeoutThenError) {
+  const auto text = replace(shipped_text(), "predict_after_s: 0.02", "predict_after_s: 2.0");
+  EXPECT_NE(error_of(text).find("output.predict_after_s"), std::string::npos) << error_of(text);
 }

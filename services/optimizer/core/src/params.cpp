@@ -49,6 +49,12 @@ Params parse_params(const config::Reader& r) {
       p.modalities.lost_timeout_s <= p.modalities.radar_timeout_s) {
     m.fail("lost_timeout_s", "must be longer than event_timeout_s and radar_timeout_s");
   }
+  const auto o = r.section("output");
+  p.output.predict_after_s = o.required<double>("predict_after_s", {1e-3, 10.0}, "s");
+  p.output.predict_rate_hz = o.required<double>("predict_rate_hz", {1.0, 10000.0}, "Hz");
+  if (p.output.predict_after_s >= p.modalities.lost_timeout_s) {
+    o.fail("predict_after_s", "must be shorter than modalities.lost_timeout_s");
+  }
   if (p.imu.buffer_s < p.imu.velocity_baseline_s) {
     imu.fail("buffer_s", "must be at least velocity_baseline_s");
   }

@@ -75,6 +75,12 @@ struct ModalityParams {
       0.02;  ///< [s] a radar scan older than this at the measurement is ignored
 };
 
+/// The node's output when measurements stop (PredictionTimer).
+struct OutputParams {
+  double predict_after_s = 0.02;  ///< [s] no measurement for this long: publish predictions
+  double predict_rate_hz = 200;   ///< [Hz] rate of those predictions (flight controller > 150 Hz)
+};
+
 struct Params {
   FactorParams factors;
   RobustParams robust;
@@ -82,6 +88,7 @@ struct Params {
   WindowParams window;
   ImuParams imu;
   ModalityParams modalities;
+  OutputParams output;
 };
 
 /// Version of the optimizer YAML this code reads.
