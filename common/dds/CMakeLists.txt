@@ -7,7 +7,8 @@ mmeloc_add_library(NAME dds
     src/shutdown_signal.cpp
     src/health_publisher.cpp
     src/node_config.cpp
-  PUBLIC_LINK mmeloc::msgs mmeloc::stats fastrtps fastcdr Threads::Threads
-  PRIVATE_LINK spdlog::spdlog mmeloc::config)
+    src/node_cli.cpp
+  PUBLIC_LINK mmeloc::msgs mmeloc::stats mmeloc::config fastrtps fastcdr Threads::Threads
+  PRIVATE_LINK spdlog::spdlog CLI11::CLI11)
 target_compile_definitions(mmeloc_dds PRIVATE
   MMELOC_SHIPPED_QOS_FILE="${MMELOC_SOURCE_CONFIG_DIR}/qos/mmeloc_qos.xml")

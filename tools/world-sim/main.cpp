@@ -6,6 +6,7 @@
 
 #include "mmeloc/app/main.hpp"
 #include "mmeloc/dds/health_publisher.hpp"
+#include "mmeloc/dds/node_cli.hpp"
 #include "mmeloc/dds/participant.hpp"
 #include "mmeloc/dds/shutdown_signal.hpp"
 #include "mmeloc/dds/topics.hpp"
@@ -30,16 +31,15 @@ int main(int argc, char** argv) {
 
     CLI::App cli{"Publish the simulated pad's ground truth and IMU on DDS"};
     std::string config_file = "config/world-sim/world_sim.yaml";
-    std::string scenario_override, pacing_override, pad_override;
+    std::string scenario_override, pacing_override;
     double duration_override = -1.0;
-    int domain_override = -1;
+    mdds::NodeDdsOverrides overrides;
     int wait_subscribers = 0;
     cli.add_option("--config", config_file, "service YAML");
     cli.add_option("--scenario", scenario_override, "scenario YAML (overrides the config)");
     cli.add_option("--duration", duration_override, "seconds of scenario time to publish");
     cli.add_option("--pacing", pacing_override, "realtime | fast | <rate>");
-    cli.add_option("--pad", pad_override, "pad id (overrides the config)");
-    cli.add_option("--domain", domain_override, "DDS domain id (overrides the config)");
+    mdds::add_node_dds_options(cli, overrides);
     cli.add_option("--wait-subscribers", wait_subscribers,
                    "wait (10 s at most) until this many readers match the ground-truth topic, so "
                    "that a recorder started just before misses nothing");
@@ -53,14 +53,7 @@ int main(int argc, char** argv) {
     if (!scenario_override.empty()) p.scenario_file = scenario_override;
     if (duration_override >= 0) p.duration_s = duration_override;
     if (!pacing_override.empty()) p.pacing = app::pacing_from_string(pacing_override);
-    if (!pad_override.empty()) p.dds.pad_id = pad_override;
-    if (domain_override >= 0) p.dds.domain_id = domain_override;
-    try {
-      (void)p.dds.partition();  // validates a pad id given on the command line
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "mmeloc-world-sim: --pad: %s\n", e.what());
-      return app::ExitCode::kConfigError;
-    }
+    overrides.apply(p.dds);
 
     const scenario::ScenarioConfig scenario = scenario::load_scenario(p.scenario_file);
     const scenario::World world(scenario, p.seed.value_or(scenario.seed));

@@ -15,6 +15,7 @@
 
 #include "conversions.hpp"
 #include "mmeloc/dds/health_publisher.hpp"
+#include "mmeloc/dds/node_cli.hpp"
 #include "mmeloc/dds/node_config.hpp"
 #include "mmeloc/dds/participant.hpp"
 #include "mmeloc/dds/shutdown_signal.hpp"
@@ -40,13 +41,11 @@ int main(int argc, char** argv) {
     std::string config_file = "config/optimizer/optimizer.yaml";
     std::string pad_file = "config/pads/pad_A.yaml";
     std::string calibration_file = "config/calibration/pad_default.yaml";
-    std::string pad_override;
-    int domain_override = -1;
+    mdds::NodeDdsOverrides overrides;
     cli.add_option("--config", config_file, "optimizer YAML (GAJO parameters)");
     cli.add_option("--pad-config", pad_file, "pad YAML (DDS domain, pad id, QoS file)");
     cli.add_option("--calibration", calibration_file, "pad calibration YAML");
-    cli.add_option("--pad", pad_override, "pad id (overrides the pad file)");
-    cli.add_option("--domain", domain_override, "DDS domain id (overrides the pad file)");
+    mdds::add_node_dds_options(cli, overrides);
     try {
       cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -56,15 +55,8 @@ int main(int argc, char** argv) {
     const opt::Params params = opt::load_params(config_file);
     const geometry::Calibration calibration = geometry::load_calibration(calibration_file);
     mdds::NodeDdsConfig dds_cfg = mdds::load_node_dds_config(pad_file);
-    if (!pad_override.empty()) dds_cfg.pad_id = pad_override;
-    if (domain_override >= 0) dds_cfg.domain_id = domain_override;
-    std::string partition;
-    try {
-      partition = dds_cfg.partition();
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "mmeloc-optimizer: --pad: %s\n", e.what());
-      return app::ExitCode::kConfigError;
-    }
+    overrides.apply(dds_cfg);
+    const std::string partition = dds_cfg.partition();
 
     // State shared by the listener threads; declared before the readers so that it outlives
     // them (a reader's destructor waits for its listener calls).

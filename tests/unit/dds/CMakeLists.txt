@@ -5,6 +5,7 @@ mmeloc_add_unit_test(NAME mmeloc_dds_unit_tests
     test_partition.cpp
     test_shutdown_signal.cpp
     test_node_config.cpp
-  LINK mmeloc::dds mmeloc::config
+    test_node_cli.cpp
+  LINK mmeloc::dds mmeloc::config CLI11::CLI11
   LABEL unit
   TIMEOUT 30)

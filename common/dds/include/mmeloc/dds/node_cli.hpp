@@ -1,0 +1,28 @@
+#pragma once
+// The command-line options every node shares on top of its pad file: `--pad ID` and
+// `--domain N` override the file's pad id and DDS domain (tests and multi-pad launches run the same
+// binaries on other pads and private domains without editing YAML).
+
+#include <string>
+
+#include "mmeloc/dds/node_config.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace mmeloc::dds {
+
+struct NodeDdsOverrides {
+  std::string pad_id;  ///< empty: keep the file's
+  int domain_id = -1;  ///< negative: keep the file's
+
+  /// Applies the overrides to `cfg`. A pad id that is not a valid partition name, or a domain
+  /// outside 0..232, throws config::ConfigError naming the option (file "command line").
+  void apply(NodeDdsConfig& cfg) const;
+};
+
+/// Registers `--pad` and `--domain` on `cli`, writing into `o`.
+void add_node_dds_options(CLI::App& cli, NodeDdsOverrides& o);
+
+}  // namespace mmeloc::dds

@@ -1,0 +1,34 @@
+#include "mmeloc/dds/node_cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <stdexcept>
+
+#include "mmeloc/config/reader.hpp"
+#include "mmeloc/dds/partition.hpp"
+
+namespace mmeloc::dds {
+
+void NodeDdsOverrides::apply(NodeDdsConfig& cfg) const {
+  if (!pad_id.empty()) {
+    try {
+      (void)pad_partition(pad_id);
+    } catch (const std::invalid_argument& e) {
+      throw config::ConfigError("command line", 0, "--pad", e.what());
+    }
+    cfg.pad_id = pad_id;
+  }
+  if (domain_id >= 0) {
+    if (domain_id > 232) {
+      throw config::ConfigError("command line", 0, "--domain",
+                                std::to_string(domain_id) + " is outside the DDS domains 0..232");
+    }
+    cfg.domain_id = domain_id;
+  }
+}
+
+void add_node_dds_options(CLI::App& cli, NodeDdsOverrides& o) {
+  cli.add_option("--pad", o.pad_id, "pad id (overrides the pad file)");
+  cli.add_option("--domain", o.domain_id, "DDS domain id 0..232 (overrides the pad file)");
+}
+
+}  // namespace mmeloc::dds
