@@ -1,8 +1,9 @@
 # Shared code, once: configuration, geometry and calibration, statistics, DDS helpers, the scenario
-# world model every simulated sensor draws from.
+# world model every simulated sensor draws from, evaluation metrics.
 add_subdirectory(config)
 add_subdirectory(app)
 add_subdirectory(geometry)
 add_subdirectory(stats)
 add_subdirectory(dds)
 add_subdirectory(scenario)
+add_subdirectory(evaluation)
