@@ -1,0 +1,5 @@
+mmeloc_add_unit_test(NAME test_evaluate_baselines
+  SOURCES test_kalman.cpp test_ekf_fusion.cpp test_monocular_depth.cpp test_radar_cluster_tracker.cpp
+  LINK mmeloc::evaluate_core
+  LABEL unit
+  TIMEOUT 60)
