@@ -120,31 +120,50 @@
     </data_writer>
 
     <!--
-      Large sensor samples (EventPacket, 0.1-1 MB at 1 kHz): as sensor_stream, but published
-      asynchronously so that fragmenting and sending happen on Fast DDS's thread, not the driver's.
-      DYNAMIC_REUSABLE grows the payload pool to the largest packet seen and then reuses it.
+      Large sensor samples (EventPacket, one 1 ms slice: ~24 kB at the indoor 3 M ev/s, 400 kB at
+      50 M ev/s, 1 kHz). Reliable, keep last 100 (~100 ms), synchronous. Why: with best effort and
+      keep last 4, any 4 ms in which the reader's or the asynchronous sender's thread was not
+      scheduled lost packets (5-30 % on a loaded 2-core host), and nothing repaired a fragment the
+      SHM port queue dropped. Here a packet not yet taken stays in the writer's history and is
+      resent, so a reader that falls up to ~100 ms behind loses nothing (bench/event-driver-dds:
+      zero loss at 3 M ev/s). The driver still never stalls: KEEP_LAST never waits for
+      acknowledgements, it replaces the oldest packet (the reader sees that gap as lost), and any
+      wait on resources is bounded by max_blocking_time (5 ms), after which write() fails and the
+      driver drops and counts that whole slice. Synchronous: over SHM write() costs ~50 us (p99
+      ~0.2 ms) at 3 M ev/s, ~130 us at 50 M ev/s, and the packet leaves at once instead of waiting
+      for the asynchronous thread to be scheduled (which contended with write(): p99 3.5 ms). DYNAMIC_REUSABLE grows the payload pool to the largest packet seen, then reuses it.
+      Memory bound per endpoint: 100 packets (40 MB at 50 M ev/s).
     -->
     <data_writer profile_name="sensor_stream_large">
       <topic>
         <historyQos>
           <kind>KEEP_LAST</kind>
-          <depth>4</depth>
+          <depth>100</depth>
         </historyQos>
       </topic>
       <qos>
         <reliability>
-          <kind>BEST_EFFORT</kind>
+          <kind>RELIABLE</kind>
+          <max_blocking_time>
+            <nanosec>5000000</nanosec>
+          </max_blocking_time>
         </reliability>
         <durability>
           <kind>VOLATILE</kind>
         </durability>
         <publishMode>
-          <kind>ASYNCHRONOUS</kind>
+          <kind>SYNCHRONOUS</kind>
         </publishMode>
         <data_sharing>
           <kind>OFF</kind>
         </data_sharing>
       </qos>
+      <!-- A missed packet or fragment is repaired within ~20 ms instead of the default 3 s. -->
+      <times>
+        <heartbeatPeriod>
+          <nanosec>20000000</nanosec>
+        </heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
 
@@ -257,16 +276,21 @@
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
 
+    <!--
+      The tracker's reader of the event stream: reliable (it matches the reliable writer and asks
+      for repairs), keep last 100 like the writer, so a callback held up to ~100 ms loses nothing.
+      The recorder reads it best effort (recorder_sensor_reader), which a reliable writer serves.
+    -->
     <data_reader profile_name="sensor_stream_large">
       <topic>
         <historyQos>
           <kind>KEEP_LAST</kind>
-          <depth>4</depth>
+          <depth>100</depth>
         </historyQos>
       </topic>
       <qos>
         <reliability>
-          <kind>BEST_EFFORT</kind>
+          <kind>RELIABLE</kind>
         </reliability>
         <durability>
           <kind>VOLATILE</kind>

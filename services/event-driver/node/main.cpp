@@ -1,13 +1,16 @@
 // mmeloc-event-driver: turns the event camera (simulated by default, or a RAW / text recording)
 // into EventPacket slices on DDS, paced by the events' own time. A slice larger than the transport
 // is configured to carry is dropped whole, counted in every later packet and in health, and
-// logged, so the driver never stalls behind a burst.
+// logged, so the driver never stalls behind a burst. Decode defects of a recording are counted per
+// kind in health (decode_<kind>, input_<error>) and logged with their byte offsets (rate-limited).
 #include "conversions.hpp"
 #include "event_slicer.hpp"
+#include "issue_log.hpp"
 
 #include "mmeloc/app/main.hpp"
 #include "mmeloc/app/pacer.hpp"
 #include "mmeloc/dds/health_publisher.hpp"
+#include "mmeloc/dds/node_cli.hpp"
 #include "mmeloc/dds/node_config.hpp"
 #include "mmeloc/dds/participant.hpp"
 #include "mmeloc/dds/shutdown_signal.hpp"
@@ -24,6 +27,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -53,39 +57,41 @@ int main(int argc, char** argv) {
     CLI::App cli{"Publish event-camera slices (simulated or recorded) on DDS"};
     std::string config_file = "config/event-driver/event_driver.yaml";
     std::string pad_file = "config/pads/pad_A.yaml";
-    std::string pacing_override, pad_override;
+    std::string pacing_override;
+    mdds::NodeDdsOverrides overrides;
     double duration_s = 0.0;
-    int domain_override = -1, wait_subscribers = 0;
+    std::string file_override;
+    int wait_subscribers = 0, wait_monitors = 0;
     std::size_t max_events_per_packet = 2'000'000;  // 16 MB of packed events, < the 64 MiB segment
     cli.add_option("--config", config_file, "event-driver YAML");
     cli.add_option("--pad-config", pad_file, "pad YAML (DDS domain, pad id, QoS file)");
     cli.add_option("--pacing", pacing_override, "realtime | fast | <rate> (overrides the config)");
     cli.add_option("--duration", duration_s, "seconds of sensor time to publish (0 = all)");
-    cli.add_option("--pad", pad_override, "pad id (overrides the pad file)");
-    cli.add_option("--domain", domain_override, "DDS domain id (overrides the pad file)");
+    mdds::add_node_dds_options(cli, overrides);
     cli.add_option("--wait-subscribers", wait_subscribers,
                    "wait (10 s at most) for this many readers before publishing");
+    cli.add_option("--wait-monitors", wait_monitors,
+                   "wait (10 s at most) for this many health readers before starting");
     cli.add_option("--max-events-per-packet", max_events_per_packet,
                    "larger slices are dropped whole and counted");
+    cli.add_option("--file", file_override,
+                   "play this RAW / DAT / text recording (overrides the config's source)");
     try {
       cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
       return static_cast<app::ExitCode>(cli.exit(e) == 0 ? 0 : 2);
     }
 
-    const ed::EventDriverParams params = ed::load_event_driver_params(config_file);
+    ed::EventDriverParams params = ed::load_event_driver_params(config_file);
+    if (!file_override.empty()) {
+      if (params.source == ed::SourceKind::kSim) params.source = ed::SourceKind::kRaw;
+      params.file_path = file_override;
+    }
     mdds::NodeDdsConfig dds_cfg = mdds::load_node_dds_config(pad_file);
-    if (!pad_override.empty()) dds_cfg.pad_id = pad_override;
-    if (domain_override >= 0) dds_cfg.domain_id = domain_override;
+    overrides.apply(dds_cfg);
     app::PacingParams pacing = to_pacing(params.replay);
     if (!pacing_override.empty()) pacing = app::pacing_from_string(pacing_override);
-    std::string partition;
-    try {
-      partition = dds_cfg.partition();
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "mmeloc-event-driver: --pad: %s\n", e.what());
-      return app::ExitCode::kConfigError;
-    }
+    const std::string partition = dds_cfg.partition();
 
     // The source: the simulated camera on the scenario world, or a recording.
     std::unique_ptr<scenario::World> world;
@@ -99,20 +105,15 @@ int main(int argc, char** argv) {
       camera = std::make_unique<ed::sim::EventCameraSimulator>(*world, calibration,
                                                                params.sim.camera, params.sim.seed);
       geometry = camera->geometry();
-    } else {
-      auto opened = ed::FileSource::open(params.file_path);
-      if (!opened.source) {
-        std::fprintf(stderr, "mmeloc-event-driver: %s\n", opened.error.c_str());
-        return app::ExitCode::kInputError;
-      }
-      file = std::move(opened.source);
-      geometry = file->geometry();
     }
 
     mdds::Participant participant(dds_cfg.participant("event-driver"));
     auto writer = participant.make_writer<msg::EventPacketPubSubType>(
         mdds::topics::kEvents, mdds::profiles::kSensorStreamLarge, partition);
-    std::atomic<std::uint64_t> events_published{0}, overflow_slices{0};
+    std::atomic<std::uint64_t> events_published{0}, overflow_slices{0}, write_failed_slices{0},
+        read_errors{0};
+    std::array<std::atomic<std::uint64_t>, ed::kDecodeIssueKinds> decode_issues{};
+    std::array<std::atomic<std::uint64_t>, ed::kFileOpenErrors.size() + 1> open_errors{};
     mdds::HealthPublisher health(participant,
                                  {.service = "event-driver", .pad_id = dds_cfg.pad_id,
                                   .instance = "event-driver"},
@@ -120,11 +121,52 @@ int main(int argc, char** argv) {
     health.add_output(writer);
     health.add_counter("events_published", [&] { return events_published.load(); });
     health.add_counter("overflow_slices", [&] { return overflow_slices.load(); });
+    health.add_counter("write_failed_slices", [&] { return write_failed_slices.load(); });
+    // Every defect kind of a recording is its own counter, registered for every source so that a
+    // monitor sees the same set (zeros) whatever plays.
+    for (std::size_t k = 0; k < ed::kDecodeIssueKinds; ++k) {
+      health.add_counter("decode_" + std::string(ed::to_string(static_cast<ed::DecodeIssue>(k))),
+                         [&decode_issues, k] { return decode_issues[k].load(); });
+    }
+    for (const ed::FileOpenError e : ed::kFileOpenErrors) {
+      health.add_counter("input_" + std::string(ed::to_string(e)), [&open_errors, e] {
+        return open_errors[static_cast<std::size_t>(e)].load();
+      });
+    }
+    health.add_counter("input_read_errors", [&] { return read_errors.load(); });
     health.start();
     health.set_status(msg::HEALTH_OK, "source " + ed::to_string(params.source));
     if (wait_subscribers > 0 &&
         !writer.wait_for_matched(wait_subscribers, std::chrono::seconds(10))) {
       spdlog::warn("event-driver: {} subscriber(s) not matched after 10 s", wait_subscribers);
+    }
+    if (wait_monitors > 0 &&
+        !health.writer().wait_for_matched(wait_monitors, std::chrono::seconds(10))) {
+      spdlog::warn("event-driver: {} health reader(s) not matched after 10 s", wait_monitors);
+    }
+
+    // A recording is opened once DDS is up, so that a file that cannot be read is reported in
+    // health as well as in the log and the exit code.
+    ed::IssueLog issue_log({},
+                           [](const std::string& line) { spdlog::warn("event-driver: {}", line); });
+    if (params.source != ed::SourceKind::kSim) {
+      ed::FileSourceOptions options;
+      options.on_issue = [&](const ed::IssueEvent& issue) {
+        decode_issues[static_cast<std::size_t>(issue.kind)].fetch_add(issue.count);
+        issue_log.on_issue(issue, stats::monotonic_ns());
+      };
+      auto opened = ed::FileSource::open(params.file_path, options);
+      if (!opened.source) {
+        open_errors[static_cast<std::size_t>(opened.kind)].fetch_add(1);
+        spdlog::error("event-driver: input {} at byte {}: {}", ed::to_string(opened.kind),
+                      opened.error_offset, opened.error);
+        health.set_status(msg::HEALTH_ERROR, "input " + std::string(ed::to_string(opened.kind)));
+        health.stop();  // the last report carries the counter
+        std::fprintf(stderr, "mmeloc-event-driver: %s\n", opened.error.c_str());
+        return app::ExitCode::kInputError;
+      }
+      file = std::move(opened.source);
+      geometry = file->geometry();
     }
 
     app::Pacer pacer(pacing);
@@ -161,8 +203,18 @@ int main(int argc, char** argv) {
       ed::to_msg(begin_us, end_us, sent, geometry, counters, dds_cfg.pad_id, seq++, packet);
       packet.header().t_source_complete_ns(complete_ns);
       packet.header().t_driver_out_ns(stats::monotonic_ns());
-      if (!writer.publish(packet)) health.count_error();
-      events_published.fetch_add(sent.size());
+      if (writer.publish(packet)) {
+        events_published.fetch_add(sent.size());
+      } else {
+        // The writer refused the slice (a reader held it past max_blocking_time): it is dropped
+        // whole; the next slice goes on.
+        const std::uint64_t n = write_failed_slices.fetch_add(1) + 1;
+        health.count_error();
+        if (n <= 10 || n % 1000 == 0) {
+          spdlog::warn("event-driver: slice [{}, {}) us not accepted by DDS: dropped whole ({} so "
+                       "far)", begin_us, end_us, n);
+        }
+      }
     };
 
     const auto limit_us = static_cast<std::int64_t>(std::llround(duration_s * 1e6));
@@ -188,10 +240,22 @@ int main(int argc, char** argv) {
       while (!stopped && file->read_chunk(slicer)) {
       }
       if (!stopped) slicer.flush();
-      if (!file->io_error().empty()) spdlog::error("event-driver: {}", file->io_error());
+      issue_log.flush();
+      if (!file->io_error().empty()) {
+        read_errors.fetch_add(1);
+        spdlog::error("event-driver: {}", file->io_error());
+      }
       const std::string issues = file->counters().describe_issues();
-      if (!issues.empty()) spdlog::warn("event-driver: decode issues in {}:\n{}", params.file_path, issues);
+      if (!issues.empty()) {
+        spdlog::warn("event-driver: decode issues in {}:\n{}", params.file_path, issues);
+        health.set_status(msg::HEALTH_WARN, "decoded with " +
+                                                std::to_string(file->counters().total_issues()) +
+                                                " issue(s)");
+      }
     }
+    // Packets still unacknowledged by reliable readers get a bounded moment before the writer
+    // goes (the end of a recording must not lose its last slices).
+    writer.native()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
     health.stop();
     std::printf("event-driver: published %llu slices, %llu events, %llu slices dropped (%s)\n",
                 static_cast<unsigned long long>(seq),

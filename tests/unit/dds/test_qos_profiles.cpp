@@ -142,8 +142,12 @@ TEST_F(QosProfiles, RolesHaveTheirReliabilityDurabilityAndHistory) {
   EXPECT_LE(sensor.topic.historyQos.depth, 8);
 
   const auto large = writer(profiles::kSensorStreamLarge);
-  EXPECT_EQ(large.qos.m_reliability.kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
-  EXPECT_EQ(large.qos.m_publishMode.kind, fdds::ASYNCHRONOUS_PUBLISH_MODE);
+  EXPECT_EQ(large.qos.m_reliability.kind, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(large.qos.m_publishMode.kind, fdds::SYNCHRONOUS_PUBLISH_MODE);
+  EXPECT_EQ(large.topic.historyQos.kind, fdds::KEEP_LAST_HISTORY_QOS);  // never waits on acks
+  EXPECT_GE(large.topic.historyQos.depth, 100);                         // ~100 ms at 1 kHz
+  EXPECT_LE(large.qos.m_reliability.max_blocking_time,
+            eprosima::fastrtps::Duration_t(0, 10'000'000));  // a slow reader cannot stall the driver
 
   const auto estimate = writer(profiles::kEstimate);
   EXPECT_EQ(estimate.qos.m_reliability.kind, fdds::RELIABLE_RELIABILITY_QOS);

@@ -6,6 +6,7 @@ mmeloc_add_unit_test(NAME test_event_codec
     test_encoders.cpp
     test_text_dat.cpp
     test_file_source.cpp
+    test_issue_reporting.cpp
     test_real_data.cpp
   LINK mmeloc::event_codec
   LABEL unit)

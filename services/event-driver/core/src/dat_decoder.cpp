@@ -13,6 +13,13 @@ DatHeaderResult fail(std::string message, std::size_t offset) {
   return r;
 }
 
+// A readable header naming an encoding, version or event type that is not supported.
+DatHeaderResult unsupported(std::string message, std::size_t offset) {
+  DatHeaderResult r = fail(std::move(message), offset);
+  r.unsupported = true;
+  return r;
+}
+
 std::string_view as_text(std::span<const std::uint8_t> bytes) {
   return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
 }
@@ -71,19 +78,20 @@ DatHeaderResult parse_dat_header(std::span<const std::uint8_t> bytes) {
     pos = nl + 1;
   }
   if (header.version != 2) {
-    return fail("unsupported DAT version " + std::to_string(header.version) + " (only 2 is)", 0);
+    return unsupported("unsupported DAT version " + std::to_string(header.version) + " (only 2 is)",
+                       0);
   }
   if (pos + 2 > text.size()) return fail("DAT file ends before the event type and size", pos);
   header.event_type = bytes[pos];
   header.event_size = bytes[pos + 1];
   if (header.event_type != 0 && header.event_type != 12) {
-    return fail("unsupported DAT event type " + std::to_string(header.event_type) +
-                    " (CD types 0 and 12 are)",
-                pos);
+    return unsupported("unsupported DAT event type " + std::to_string(header.event_type) +
+                           " (CD types 0 and 12 are)",
+                       pos);
   }
   if (header.event_size != 8) {
-    return fail("unsupported DAT event size " + std::to_string(header.event_size) + " (8 is)",
-                pos + 1);
+    return unsupported(
+        "unsupported DAT event size " + std::to_string(header.event_size) + " (8 is)", pos + 1);
   }
   if (width && height && *width > 0 && *height > 0 && *width <= 16384 && *height <= 16384) {
     header.geometry = Geometry{*width, *height};

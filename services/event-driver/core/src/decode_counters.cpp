@@ -37,6 +37,7 @@ void DecodeCounters::record(DecodeIssue kind, std::uint64_t byte_offset, std::ui
     rec.lines[rec.locations] = line;
     ++rec.locations;
   }
+  if (observer) observer(IssueEvent{kind, byte_offset, n, line});
 }
 
 std::string DecodeCounters::describe_issues() const {

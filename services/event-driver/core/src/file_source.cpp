@@ -47,6 +47,26 @@ std::string_view to_string(FileFormat format) {
   return "unknown";
 }
 
+std::string_view to_string(FileOpenError error) {
+  switch (error) {
+    case FileOpenError::kNone:
+      return "none";
+    case FileOpenError::kBadOptions:
+      return "bad_options";
+    case FileOpenError::kUnreadable:
+      return "unreadable";
+    case FileOpenError::kEmpty:
+      return "empty";
+    case FileOpenError::kUnknownFormat:
+      return "unknown_format";
+    case FileOpenError::kBadHeader:
+      return "bad_header";
+    case FileOpenError::kNoGeometry:
+      return "no_geometry";
+  }
+  return "unknown";
+}
+
 std::optional<FileFormat> parse_file_format(std::string_view name) {
   for (auto f : {FileFormat::kEvt3, FileFormat::kEvt2, FileFormat::kDat, FileFormat::kText}) {
     if (name == to_string(f)) return f;
@@ -101,31 +121,36 @@ std::size_t FileSource::fill() {
 
 FileSource::OpenResult FileSource::open(const std::string& path, const FileSourceOptions& options) {
   OpenResult result;
-  auto fail = [&](std::string message) {
+  auto fail = [&](FileOpenError kind, std::string message, std::uint64_t offset = 0) {
     result.source.reset();
     result.error = path + ": " + std::move(message);
+    result.kind = kind;
+    result.error_offset = offset;
     return std::move(result);
   };
+  using E = FileOpenError;
   if (options.chunk_bytes == 0 || options.batch_events == 0) {
-    return fail("chunk_bytes and batch_events must be positive");
+    return fail(E::kBadOptions, "chunk_bytes and batch_events must be positive");
   }
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return fail("is a directory");
+  if (std::filesystem::is_directory(path, ec)) return fail(E::kUnreadable, "is a directory");
   std::unique_ptr<FileSource> src(new FileSource());
   src->info_.path = path;
   src->file_.open(path, std::ios::binary);
-  if (!src->file_) return fail("cannot open (missing or unreadable)");
+  if (!src->file_) return fail(E::kUnreadable, "cannot open (missing or unreadable)");
   src->file_.seekg(0, std::ios::end);
   const auto end = src->file_.tellg();
   src->file_.seekg(0, std::ios::beg);
-  if (end < 0) return fail("cannot determine the file size");
+  if (end < 0) return fail(E::kUnreadable, "cannot determine the file size");
   src->info_.file_size = static_cast<std::uint64_t>(end);
-  if (src->info_.file_size == 0) return fail("file is empty");
+  if (src->info_.file_size == 0) return fail(E::kEmpty, "file is empty");
 
   std::vector<std::uint8_t> prefix(std::min<std::uint64_t>(src->info_.file_size, kSniffBytes));
   src->file_.read(reinterpret_cast<char*>(prefix.data()),
                   static_cast<std::streamsize>(prefix.size()));
-  if (static_cast<std::size_t>(src->file_.gcount()) != prefix.size()) return fail("read error");
+  if (static_cast<std::size_t>(src->file_.gcount()) != prefix.size()) {
+    return fail(E::kUnreadable, "read error");
+  }
 
   FileSourceInfo& info = src->info_;
   const bool percent = !prefix.empty() && prefix[0] == '%';
@@ -141,6 +166,7 @@ FileSource::OpenResult FileSource::open(const std::string& path, const FileSourc
       format = FileFormat::kText;
     } else {
       return fail(
+          E::kUnknownFormat,
           "unrecognised format: no RAW (\"% evt\") or DAT header and not text; for a bare EVT "
           "stream give the format (evt3/evt2) and the geometry");
     }
@@ -149,15 +175,19 @@ FileSource::OpenResult FileSource::open(const std::string& path, const FileSourc
   DecoderOptions dopt;
   dopt.backwards_tolerance_us = options.backwards_tolerance_us;
   dopt.batch_events = options.batch_events;
+  dopt.on_issue = options.on_issue;
   if (*format == FileFormat::kEvt3 || *format == FileFormat::kEvt2) {
     if (starts_with(prefix, "% ")) {
       auto parsed = parse_raw_header(prefix);
-      if (!parsed.ok()) return fail(parsed.error);
+      if (!parsed.ok()) {
+        return fail(parsed.unsupported ? E::kUnknownFormat : E::kBadHeader, parsed.error,
+                    parsed.error_offset);
+      }
       const FileFormat from_header =
           parsed.header->encoding == RawEncoding::kEvt3 ? FileFormat::kEvt3 : FileFormat::kEvt2;
       if (options.format && *options.format != from_header) {
-        return fail("the RAW header says " + std::string(to_string(from_header)) + ", not " +
-                    std::string(to_string(*options.format)));
+        return fail(E::kBadOptions, "the RAW header says " + std::string(to_string(from_header)) +
+                                        ", not " + std::string(to_string(*options.format)));
       }
       format = from_header;
       info.has_raw_header = true;
@@ -168,11 +198,12 @@ FileSource::OpenResult FileSource::open(const std::string& path, const FileSourc
     if (options.geometry) info.geometry = *options.geometry;
     if (!info.geometry.known()) {
       return fail(
+          E::kNoGeometry,
           "sensor geometry unknown (no \"% format\", \"% geometry\" or known "
           "\"% system_ID\"); give one");
     }
     if (info.geometry.width > 2048 || info.geometry.height > 2048) {
-      return fail("geometry exceeds the 11-bit coordinates of EVT 2.0/3.0");
+      return fail(E::kNoGeometry, "geometry exceeds the 11-bit coordinates of EVT 2.0/3.0");
     }
     dopt.geometry = info.geometry;
     dopt.base_offset = info.data_offset;
@@ -183,7 +214,10 @@ FileSource::OpenResult FileSource::open(const std::string& path, const FileSourc
     }
   } else if (*format == FileFormat::kDat) {
     auto parsed = parse_dat_header(prefix);
-    if (!parsed.ok()) return fail(parsed.error);
+    if (!parsed.ok()) {
+      return fail(parsed.unsupported ? E::kUnknownFormat : E::kBadHeader, parsed.error,
+                  parsed.error_offset);
+    }
     info.data_offset = parsed.header->data_offset;
     info.geometry = options.geometry ? *options.geometry : parsed.header->geometry;
     info.dat_header = parsed.header;
@@ -199,7 +233,7 @@ FileSource::OpenResult FileSource::open(const std::string& path, const FileSourc
 
   src->file_.clear();
   src->file_.seekg(static_cast<std::streamoff>(info.data_offset), std::ios::beg);
-  if (!src->file_) return fail("cannot seek to the data");
+  if (!src->file_) return fail(E::kUnreadable, "cannot seek to the data");
   src->buffer_.resize(options.chunk_bytes);
   result.source = std::move(src);
   return result;

@@ -13,6 +13,13 @@ RawHeaderResult fail(std::string message, std::size_t offset) {
   return r;
 }
 
+// A readable header naming an encoding, version or event type that is not supported.
+RawHeaderResult unsupported(std::string message, std::size_t offset) {
+  RawHeaderResult r = fail(std::move(message), offset);
+  r.unsupported = true;
+  return r;
+}
+
 // Parses all of @p text as a decimal number in [1, max]; nullopt otherwise.
 std::optional<std::uint32_t> parse_count(std::string_view text, std::uint32_t max) {
   std::uint32_t value = 0;
@@ -102,8 +109,8 @@ RawHeaderResult parse_raw_header(std::span<const std::uint8_t> bytes) {
       } else if (name == "EVT2") {
         by_format = RawEncoding::kEvt2;
       } else {
-        return fail("unsupported RAW format \"" + std::string(name) + "\" (EVT3 and EVT2 are)",
-                    line_start);
+        return unsupported(
+            "unsupported RAW format \"" + std::string(name) + "\" (EVT3 and EVT2 are)", line_start);
       }
       std::optional<std::uint32_t> width;
       std::optional<std::uint32_t> height;
@@ -132,7 +139,7 @@ RawHeaderResult parse_raw_header(std::span<const std::uint8_t> bytes) {
       } else if (value == "2.0") {
         by_evt = RawEncoding::kEvt2;
       } else {
-        return fail(
+        return unsupported(
             "unsupported RAW encoding \"% evt " + std::string(value) + "\" (3.0 and 2.0 are)",
             line_start);
       }

@@ -6,6 +6,7 @@
 namespace mmeloc::event_driver {
 
 TextDecoder::TextDecoder(const DecoderOptions& options) : options_(options) {
+  counters_.observer = options.on_issue;
   if (options.batch_events == 0) throw std::invalid_argument("TextDecoder: batch_events is 0");
   batch_.reserve(options.batch_events);
 }

@@ -17,8 +17,9 @@ inline constexpr std::string_view kParticipantLocal = "mmeloc_participant_local"
 // (<data_reader profile_name=...>, same name).
 /// Small sensor samples (RadarScan, ImuSample): best effort, keep last few, synchronous.
 inline constexpr std::string_view kSensorStream = "sensor_stream";
-/// Large sensor samples (EventPacket, up to ~1 MB at 1 kHz): best effort, keep last few,
-/// asynchronous publication so fragmentation happens off the driver's thread.
+/// Large sensor samples (EventPacket, up to ~1 MB at 1 kHz): reliable, keep last 100 (~100 ms),
+/// synchronous, bounded max_blocking_time (a slow reader loses the oldest packets, never stalls
+/// the driver). bench/event-driver-dds measured why: keep last 4 + asynchronous lost 3-18 %.
 inline constexpr std::string_view kSensorStreamLarge = "sensor_stream_large";
 /// Estimates (DroneMeasurement, ObjectTrackArray, DroneLocation, GroundTruth): reliable, keep last
 /// few, 100 ms deadline, automatic liveliness.

@@ -31,6 +31,7 @@ struct DatHeaderResult {
   std::optional<DatHeader> header;
   std::string error;  ///< with the byte offset, on failure
   std::size_t error_offset = 0;
+  bool unsupported = false;  ///< the header is readable but names a version or type not supported
   [[nodiscard]] bool ok() const { return header.has_value(); }
 };
 
@@ -74,6 +75,7 @@ class DatDecoder {
 };
 
 inline DatDecoder::DatDecoder(const DecoderOptions& options) : options_(options) {
+  counters_.observer = options.on_issue;
   if (options.batch_events == 0) throw std::invalid_argument("DatDecoder: batch_events is 0");
   batch_.reserve(options.batch_events);
 }

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -34,12 +35,24 @@ struct IssueRecord {
   std::size_t locations = 0;                           ///< how many of offsets/lines are filled
 };
 
+/// One defect as the decoder meets it, for callers that log every defect with its location.
+struct IssueEvent {
+  DecodeIssue kind = DecodeIssue::kUnknownWord;
+  std::uint64_t byte_offset = 0;  ///< [byte] file offset of the word/line
+  std::uint64_t count = 1;        ///< affected events or words (a vector word may drop several)
+  std::uint64_t line = 0;         ///< 1-based line number (text), else 0
+};
+/// Called by DecodeCounters::record() for every defect, on the decoding thread.
+using IssueObserver = std::function<void(const IssueEvent&)>;
+
 /// Output and defect counters of one decoder run.
 struct DecodeCounters {
   std::uint64_t events = 0;     ///< CD events delivered to the sink
   std::uint64_t on_events = 0;  ///< of which polarity 1
   std::uint64_t triggers = 0;   ///< trigger events delivered
   std::array<IssueRecord, kDecodeIssueKinds> issues{};
+  /// If set, told of every record() (decoders copy DecoderOptions::on_issue here).
+  IssueObserver observer;
 
   [[nodiscard]] std::uint64_t off_events() const { return events - on_events; }
   [[nodiscard]] const IssueRecord& issue(DecodeIssue kind) const {
@@ -49,7 +62,8 @@ struct DecodeCounters {
   /// Sum of all issue counts; zero means the data decoded cleanly.
   [[nodiscard]] std::uint64_t total_issues() const;
   /// Adds @p n to the count of @p kind and remembers the location if fewer than kMaxLocations are
-  /// stored. Out of line and rarely called: it sits off the decoders' hot paths.
+  /// stored, then tells the observer. Out of line and rarely called: it sits off the decoders'
+  /// hot paths.
   void record(DecodeIssue kind, std::uint64_t byte_offset, std::uint64_t n = 1,
               std::uint64_t line = 0);
   /// One line per issue kind with a non-zero count, e.g.

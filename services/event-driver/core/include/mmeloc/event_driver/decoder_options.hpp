@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "mmeloc/event_driver/decode_counters.hpp"
 #include "mmeloc/event_driver/event.hpp"
 
 namespace mmeloc::event_driver {
@@ -27,6 +28,8 @@ struct DecoderOptions {
   std::uint64_t base_offset = 0;
   /// Events per sink call. Bounds the decoder's memory: it holds one batch, whatever the input.
   std::size_t batch_events = 8192;
+  /// Told of every defect as it is counted (see DecodeCounters::observer); may be empty.
+  IssueObserver on_issue;
 };
 
 }  // namespace mmeloc::event_driver

@@ -73,6 +73,7 @@ class Evt2Decoder {
 };
 
 inline Evt2Decoder::Evt2Decoder(const DecoderOptions& options) : options_(options) {
+  counters_.observer = options.on_issue;
   if (options.geometry.width > 2048 || options.geometry.height > 2048) {
     throw std::invalid_argument("Evt2Decoder: geometry beyond the 11-bit coordinate range");
   }

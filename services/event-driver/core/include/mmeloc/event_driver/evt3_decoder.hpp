@@ -101,6 +101,7 @@ class Evt3Decoder {
 };
 
 inline Evt3Decoder::Evt3Decoder(const DecoderOptions& options) : options_(options) {
+  counters_.observer = options.on_issue;
   if (options.geometry.width > 2048 || options.geometry.height > 2048) {
     throw std::invalid_argument("Evt3Decoder: geometry beyond the 11-bit coordinate range");
   }

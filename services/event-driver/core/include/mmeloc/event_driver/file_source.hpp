@@ -3,6 +3,7 @@
 /// recognised by its content, and decodes it chunk by chunk into a caller's sink.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <fstream>
@@ -34,6 +35,23 @@ enum class FileFormat : std::uint8_t { kEvt3, kEvt2, kDat, kText };
 /// Parses "WxH" (e.g. "1280x720"); nullopt unless both are positive integers.
 [[nodiscard]] std::optional<Geometry> parse_geometry(std::string_view text);
 
+/// Why a file could not be opened (FileSource::OpenResult::kind).
+enum class FileOpenError : std::uint8_t {
+  kNone,
+  kBadOptions,      ///< chunk or batch size of zero
+  kUnreadable,      ///< missing, a directory, unreadable, or a read error in the header
+  kEmpty,           ///< no bytes at all
+  kUnknownFormat,   ///< neither RAW, DAT nor text, or a header naming an unsupported encoding
+  kBadHeader,       ///< a RAW or DAT header that is garbled, truncated or contradictory
+  kNoGeometry,      ///< EVT data without a usable sensor size
+};
+/// Stable snake_case name: "bad_options", "unreadable", "empty", "unknown_format", "bad_header",
+/// "no_geometry" ("none" for kNone).
+[[nodiscard]] std::string_view to_string(FileOpenError error);
+inline constexpr std::array kFileOpenErrors{
+    FileOpenError::kBadOptions,    FileOpenError::kUnreadable, FileOpenError::kEmpty,
+    FileOpenError::kUnknownFormat, FileOpenError::kBadHeader,  FileOpenError::kNoGeometry};
+
 /// How to open a file.
 struct FileSourceOptions {
   /// Forces the encoding. Needed only for bare EVT streams (no RAW header); a RAW header, if
@@ -44,6 +62,8 @@ struct FileSourceOptions {
   std::size_t chunk_bytes = std::size_t{1} << 20;  ///< [byte] read and decoded per read_chunk()
   std::int64_t backwards_tolerance_us = kDefaultBackwardsToleranceUs;  ///< [us]
   std::size_t batch_events = 8192;                                     ///< events per sink call
+  /// Told of every decode defect as it is counted, with its file offset (may be empty).
+  IssueObserver on_issue;
 };
 
 /// What was found when the file was opened.
@@ -64,6 +84,8 @@ class FileSource {
   struct OpenResult {
     std::unique_ptr<FileSource> source;  ///< null on failure
     std::string error;                   ///< why it could not be opened (with a byte offset)
+    FileOpenError kind = FileOpenError::kNone;  ///< set on failure
+    std::uint64_t error_offset = 0;             ///< [byte] where the defect is, if in the file
   };
 
   /// Opens @p path, identifies the format (RAW `% evt`/`% format` header, DAT header, text, or

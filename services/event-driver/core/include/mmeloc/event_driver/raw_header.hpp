@@ -35,6 +35,7 @@ struct RawHeaderResult {
   std::optional<RawHeader> header;  ///< set on success
   std::string error;                ///< set on failure: what is wrong and where
   std::size_t error_offset = 0;     ///< [byte] offset of the offending line
+  bool unsupported = false;         ///< the header is readable but names an unsupported encoding
   [[nodiscard]] bool ok() const { return header.has_value(); }
 };
 
