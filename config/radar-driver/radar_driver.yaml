@@ -3,16 +3,17 @@
 # relative to the working directory (the repository root for the shipped files).
 version: 1
 source: sim                   # uart | dca1000 | sim
-chirp_cfg: config/radar/iwr1843_200hz.cfg           # TI CLI profile (sent to the sensor / layout)
+chirp_cfg: config/radar/iwr1843_200hz.cfg           # TI CLI .cfg: sent to the sensor (uart), frame layout
 processing: config/radar/processing_default.yaml    # host FMCW chain (dca1000, sim)
 calibration: config/calibration/pad_default.yaml    # antenna layout, T_ER, T_WE
 
 uart:                         # the IWR1843BOOST's XDS110 ports
-  cli_device: /dev/ttyACM0
-  cli_baud: 115200            # [baud]
+  cli_device: /dev/ttyACM0    # CLI (configuration) port
+  cli_baud: 115200            # [baud] the demo's CLI speed
   data_device: /dev/ttyACM1
   data_baud: 921600           # [baud]
-  send_cfg: true              # send chirp_cfg at start-up
+  send_cfg: true              # send chirp_cfg line by line at start-up; each must answer "Done"
+  cli_reply_timeout_s: 1.0    # [s] per command (sensorStart and flushCfg answer within ~0.1 s)
 
 dca1000:                      # raw ADC capture replayed through the host chain
   file: data/radar/adc_data.bin
@@ -25,15 +26,21 @@ sim:                          # raw-signal simulator through the same host chain
   realtime: true              # pace at the frame period (false: as fast as possible)
   radar_equation:
     noise_power_counts2: 16.0 # [counts^2] complex thermal noise per IF sample (4 counts rms)
-    # 0.01 m^2 at 4 m on boresight: 30 dB matched-filter SNR over 256 samples x 16 loops,
-    # about 26.5 dB in the Hann-windowed chain (the DJI Mini 3 Pro at 4 m).
-    reference_snr_db: 30.0    # [dB]
+    # 0.01 m^2 at 4 m on boresight: matched-filter SNR over 256 samples x 16 loops (0.82 ms) on
+    # one virtual antenna. IWR1843 link budget: Pt G^2 lambda^2 sigma T / ((4 pi)^3 R^4 k T0 F)
+    # with 12 dBm TX, 10 dBi patches each way, lambda 3.79 mm, NF 14 dB: 35.6 dB; less ~2.5 dB
+    # implementation loss (IF filter, ADC, feed lines) -> 33 dB, about 28.5 dB in the
+    # Hann-windowed chain (the DJI Mini 3 Pro at 4 m).
+    reference_snr_db: 33.0    # [dB]
     reference_rcs_m2: 0.01    # [m^2]
     reference_range_m: 4.0    # [m]
     element_pattern_exponent: 2.0   # one-way power cos^2 of the angle off boresight
     pattern_floor_db: -25.0   # [dB] one-way sidelobe floor in the front half-space
   drone:
-    blade_rcs_fraction: 0.3   # share of the drone's RCS on the blades (flat, facing down)
+    # share of the drone's RCS on the blades: thin plastic (1-2 mm, under lambda / 2, partly
+    # transparent) against the metal motors, battery, PCB and gimbal of the body; taken 7.5 dB
+    # below the body (an assumption; blade flashes are not modelled)
+    blade_rcs_fraction: 0.15
     blade_point_radii: [0.55, 0.9]  # [1] points per blade, fractions of the radius
     aspect_exponent: 2.0      # centre lobe max(0, n . u_back)^p
     aspect_floor: 0.3         # [1]

@@ -22,7 +22,7 @@
 #include "mmeloc/geometry/calibration.hpp"
 #include "mmeloc/radar_driver/chirp_config.hpp"
 #include "mmeloc/radar_driver/fmcw_processor.hpp"
-#include "mmeloc/radar_driver/sim_driver_config.hpp"
+#include "mmeloc/radar_driver/driver_config.hpp"
 #include "mmeloc/radar_driver/sim_source.hpp"
 #include "mmeloc/radar_driver/uart_tlv_writer.hpp"
 #include "mmeloc/scenario/scenario_config.hpp"

@@ -4,7 +4,7 @@
 mmeloc_add_library(NAME radar_sim
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/src/sim_params.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/src/sim_driver_config.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/src/driver_config.cpp
     ${CMAKE_CURRENT_LIST_DIR}/src/sim_radar.cpp
     ${CMAKE_CURRENT_LIST_DIR}/src/sim_synth.cpp
     ${CMAKE_CURRENT_LIST_DIR}/src/sim_truth.cpp

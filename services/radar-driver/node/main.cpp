@@ -1,22 +1,26 @@
 // mmeloc-radar-driver: turns the radar (simulated by default, a DCA1000 raw capture through the
 // host FMCW chain, or the TI demo's UART TLV stream from a serial port or a capture file) into
 // RadarScan frames on DDS. Corrupt input is counted, logged with its byte offset and skipped;
-// the stream resynchronises.
+// the stream resynchronises. With the live UART source and `uart.send_cfg`, the .cfg is sent to
+// the sensor's CLI port first; a command it refuses (or does not answer) ends start-up with the
+// .cfg line and the reply: exit 2 for a refusal (fix the .cfg), 1 for no answer.
 #include "conversions.hpp"
 
 #include "mmeloc/app/main.hpp"
 #include "mmeloc/app/pacer.hpp"
 #include "mmeloc/dds/health_publisher.hpp"
+#include "mmeloc/dds/node_cli.hpp"
 #include "mmeloc/dds/node_config.hpp"
 #include "mmeloc/dds/participant.hpp"
 #include "mmeloc/dds/shutdown_signal.hpp"
 #include "mmeloc/dds/topics.hpp"
 #include "mmeloc/geometry/calibration.hpp"
 #include "mmeloc/msg/RadarScanPubSubTypes.h"
+#include "mmeloc/radar_driver/cfg_sender.hpp"
 #include "mmeloc/radar_driver/dca1000_reader.hpp"
 #include "mmeloc/radar_driver/fmcw_processor.hpp"
 #include "mmeloc/radar_driver/serial_port.hpp"
-#include "mmeloc/radar_driver/sim_driver_config.hpp"
+#include "mmeloc/radar_driver/driver_config.hpp"
 #include "mmeloc/radar_driver/sim_source.hpp"
 #include "mmeloc/radar_driver/uart_tlv_parser.hpp"
 #include "mmeloc/scenario/scenario_config.hpp"
@@ -42,15 +46,15 @@ int main(int argc, char** argv) {
     CLI::App cli{"Publish radar scans (simulated, DCA1000 raw, or TI UART) on DDS"};
     std::string config_file = "config/radar-driver/radar_driver.yaml";
     std::string pad_file = "config/pads/pad_A.yaml";
-    std::string pacing_override, pad_override, uart_file;
+    std::string pacing_override, uart_file;
+    mdds::NodeDdsOverrides overrides;
     double duration_s = 0.0;
-    int domain_override = -1, wait_subscribers = 0;
+    int wait_subscribers = 0;
     cli.add_option("--config", config_file, "radar-driver YAML");
     cli.add_option("--pad-config", pad_file, "pad YAML (DDS domain, pad id, QoS file)");
     cli.add_option("--pacing", pacing_override, "realtime | fast | <rate> (sim and dca1000)");
     cli.add_option("--duration", duration_s, "seconds of sensor time to publish (0 = all)");
-    cli.add_option("--pad", pad_override, "pad id (overrides the pad file)");
-    cli.add_option("--domain", domain_override, "DDS domain id (overrides the pad file)");
+    mdds::add_node_dds_options(cli, overrides);
     cli.add_option("--uart-capture", uart_file,
                    "replay a TI UART capture file instead of the configured source");
     cli.add_option("--wait-subscribers", wait_subscribers,
@@ -63,15 +67,8 @@ int main(int argc, char** argv) {
 
     const rd::RadarDriverConfig cfg = rd::load_radar_driver_config(config_file);
     mdds::NodeDdsConfig dds_cfg = mdds::load_node_dds_config(pad_file);
-    if (!pad_override.empty()) dds_cfg.pad_id = pad_override;
-    if (domain_override >= 0) dds_cfg.domain_id = domain_override;
-    std::string partition;
-    try {
-      partition = dds_cfg.partition();
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "mmeloc-radar-driver: --pad: %s\n", e.what());
-      return app::ExitCode::kConfigError;
-    }
+    overrides.apply(dds_cfg);
+    const std::string partition = dds_cfg.partition();
     const rd::ChirpConfig chirp = rd::load_chirp_config(cfg.chirp_cfg);
     const geometry::Calibration calibration = geometry::load_calibration(cfg.calibration);
     app::PacingParams pacing;
@@ -80,6 +77,24 @@ int main(int argc, char** argv) {
     }
     if (!pacing_override.empty()) pacing = app::pacing_from_string(pacing_override);
     const rd::RadarSourceKind source = uart_file.empty() ? cfg.source : rd::RadarSourceKind::kUart;
+
+    // Configure the live sensor before any DDS entity exists: a refused .cfg fails fast.
+    if (source == rd::RadarSourceKind::kUart && uart_file.empty() && cfg.uart.send_cfg) {
+      rd::SerialPort cli_port(cfg.uart.cli_device, cfg.uart.cli_baud);
+      cli_port.flush_input();
+      rd::CfgSendOptions options;
+      options.reply_timeout = std::chrono::milliseconds(
+          static_cast<std::int64_t>(std::llround(cfg.uart.cli_reply_timeout_s * 1e3)));
+      try {
+        const rd::CfgSendResult sent = rd::send_cfg_file(cli_port, cfg.chirp_cfg, options);
+        spdlog::info("radar-driver: {} commands of {} accepted by the sensor on {}",
+                     sent.replies.size(), cfg.chirp_cfg, cfg.uart.cli_device);
+      } catch (const rd::CfgSendError& e) {
+        std::fprintf(stderr, "mmeloc-radar-driver: %s: %s\n", cfg.uart.cli_device.c_str(),
+                     e.what());
+        return e.rejected() ? app::ExitCode::kConfigError : app::ExitCode::kRuntimeError;
+      }
+    }
 
     mdds::Participant participant(dds_cfg.participant("radar-driver"));
     auto writer = participant.make_writer<msg::RadarScanPubSubType>(

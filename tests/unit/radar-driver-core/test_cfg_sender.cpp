@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <deque>
 #include <fstream>
 #include <sstream>
@@ -195,4 +196,143 @@ TEST(CfgSender, GivenTheShippedCfgOverASerialPortThenEveryCommandIsAccepted) {
   sensor.join();
   EXPECT_TRUE(r.ok) << (r.first_failure() ? r.first_failure()->command : "");
   EXPECT_EQ(r.replies.size(), 29u);
+}
+
+TEST(CfgSender, GivenAnUnknownCommandThenTheNotRecognizedReplyStopsSending) {
+  // GIVEN a CLI that does not know channelCfg: SDK 3.x prints only "'x' is not recognized as a
+  // CLI command" (no "Done", no "Error") and its prompt
+  class OldFirmware : public LinePort {
+   public:
+    std::vector<std::string> sent;
+    void write_line(std::string_view line) override {
+      sent.emplace_back(line);
+      const std::string name = sent.back().substr(0, sent.back().find(' '));
+      q_.push_back(sent.back());
+      q_.push_back(name == "channelCfg" ? "'" + name + "' is not recognized as a CLI command"
+                                        : "Done");
+      q_.push_back("mmwDemo:/>");
+    }
+    std::optional<std::string> read_line(std::chrono::milliseconds) override {
+      if (q_.empty()) return std::nullopt;
+      std::string s = q_.front();
+      q_.pop_front();
+      return s;
+    }
+
+   private:
+    std::deque<std::string> q_;
+  } cli;
+  // WHEN the .cfg is sent
+  const CfgSendResult r = send_cfg(cli, kCfg);
+  // THEN it stops at that command (line 5), as refused rather than unanswered
+  EXPECT_FALSE(r.ok);
+  ASSERT_NE(r.first_failure(), nullptr);
+  EXPECT_EQ(r.first_failure()->line, 5);
+  EXPECT_EQ(r.first_failure()->status, CfgCommandReply::Status::kNotRecognized);
+  EXPECT_TRUE(is_rejection(r.first_failure()->status));
+  EXPECT_EQ(cli.sent.size(), 3u);
+  EXPECT_EQ(describe_failure("x.cfg", *r.first_failure()),
+            "x.cfg:5: sensor does not know \"channelCfg 15 7 0\": \"'channelCfg' is not "
+            "recognized as a CLI command\"");
+}
+
+namespace {
+
+// A fake IWR1843 CLI on the master side of a pseudo-terminal, in its own thread: echoes each
+// command, answers "Error -1" to the commands named in `refuse` and "Done" to the others, each
+// followed by the demo's prompt, until sensorStart, a refusal or 2 s of silence.
+class FakeRadarCli {
+ public:
+  FakeRadarCli(Pty& pty, std::vector<std::string> refuse)
+      : pty_(pty), refuse_(std::move(refuse)), thread_([this] { run(); }) {}
+  ~FakeRadarCli() {
+    if (thread_.joinable()) thread_.join();
+  }
+  /// What the sensor received, once it has stopped answering.
+  const std::vector<std::string>& received() {
+    if (thread_.joinable()) thread_.join();
+    return received_;
+  }
+
+ private:
+  void run() {
+    for (;;) {
+      const std::string cmd = pty_.read_line(2000);
+      if (cmd.empty()) return;
+      received_.push_back(cmd);
+      const std::string name = cmd.substr(0, cmd.find(' '));
+      const bool refused = std::find(refuse_.begin(), refuse_.end(), name) != refuse_.end();
+      pty_.write(cmd + "\r\n" + (refused ? "Error -1" : "Done") + "\r\nmmwDemo:/>");
+      if (refused || name == "sensorStart") return;
+    }
+  }
+  Pty& pty_;
+  std::vector<std::string> refuse_;
+  std::vector<std::string> received_;
+  std::thread thread_;
+};
+
+std::string shipped_cfg_line(const std::string& command_name) {
+  std::ifstream in("config/radar/iwr1843_200hz.cfg");
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.rfind(command_name + " ", 0) == 0) return std::to_string(n);
+  }
+  return "?";
+}
+
+}  // namespace
+
+TEST(CfgSender, GivenTheShippedCfgFileAndARadarAnsweringDoneThenStartUpSucceeds) {
+  // GIVEN a pseudo-terminal whose far side plays the sensor's CLI, answering "Done" to everything
+  Pty pty;
+  if (pty.slave.empty()) GTEST_SKIP() << "no pseudo-terminal available";
+  SerialPort port(pty.slave, 115200);
+  FakeRadarCli radar(pty, {});
+  // WHEN the shipped .cfg file is sent over the termios port
+  const CfgSendResult r = send_cfg_file(port, "config/radar/iwr1843_200hz.cfg");
+  // THEN every command line (29 in the file) reached the sensor in order and was accepted
+  const std::vector<std::string>& got = radar.received();
+  EXPECT_TRUE(r.ok);
+  ASSERT_EQ(got.size(), 29u);
+  EXPECT_EQ(got.front(), "sensorStop");
+  EXPECT_EQ(got.back(), "sensorStart");
+  EXPECT_EQ(r.replies.size(), 29u);
+}
+
+TEST(CfgSender, GivenTheShippedCfgFileAndARadarRefusingALineThenStartUpFailsNamingIt) {
+  // GIVEN the fake sensor CLI refusing profileCfg with "Error -1"
+  Pty pty;
+  if (pty.slave.empty()) GTEST_SKIP() << "no pseudo-terminal available";
+  SerialPort port(pty.slave, 115200);
+  FakeRadarCli radar(pty, {"profileCfg"});
+  // WHEN the shipped .cfg file is sent
+  // THEN sending throws, naming the file, the profileCfg line, the command and the reply, and
+  // nothing after it was sent
+  try {
+    send_cfg_file(port, "config/radar/iwr1843_200hz.cfg");
+    ADD_FAILURE() << "no error";
+  } catch (const CfgSendError& e) {
+    const std::string line = shipped_cfg_line("profileCfg");
+    EXPECT_EQ(std::string(e.what()),
+              "config/radar/iwr1843_200hz.cfg:" + line +
+                  ": sensor refused \"profileCfg 0 77 7 5 57 0 0 70 1 256 5000 0 0 30\": "
+                  "\"Error -1\"");
+    EXPECT_TRUE(e.rejected());
+    EXPECT_EQ(e.reply().line, std::stoi(line));
+  }
+  const std::vector<std::string>& got = radar.received();
+  ASSERT_FALSE(got.empty());
+  EXPECT_EQ(got.back().rfind("profileCfg", 0), 0u);
+}
+
+TEST(CfgSender, GivenAMissingCfgFileThenTheErrorNamesIt) {
+  FakeCli cli;
+  try {
+    send_cfg_file(cli, "config/radar/does-not-exist.cfg");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("config/radar/does-not-exist.cfg"), std::string::npos);
+  }
+  EXPECT_TRUE(cli.sent.empty());
 }

@@ -281,11 +281,13 @@ TEST(ProcessingParams, GivenTheShippedFileThenItLoadsWithItsValues) {
   EXPECT_EQ(p.range_window, WindowType::kHann);
   EXPECT_EQ(p.range_fft_size, 0);
   EXPECT_EQ(p.azimuth_fft_size, 64);
-  EXPECT_TRUE(p.static_clutter_removal);
+  EXPECT_FALSE(p.static_clutter_removal);
   EXPECT_EQ(p.range_cfar.training_cells, 8);
-  EXPECT_EQ(p.range_cfar.mode, CfarMode::kCaso);
+  EXPECT_EQ(p.range_cfar.mode, CfarMode::kCa);
+  EXPECT_DOUBLE_EQ(p.range_cfar.threshold_db, 9.0);
   EXPECT_EQ(p.doppler_cfar.mode, CfarMode::kCa);
-  EXPECT_DOUBLE_EQ(p.doppler_cfar.threshold_db, 10.0);
+  EXPECT_DOUBLE_EQ(p.doppler_cfar.threshold_db, 7.0);
+  EXPECT_EQ(p.peak_grouping, PeakGrouping::kNone);
   EXPECT_DOUBLE_EQ(p.min_range_m, 0.25);
   EXPECT_EQ(p.max_points, 64);
   EXPECT_EQ(p.fft_planning, FftPlanning::kMeasure);
@@ -313,10 +315,11 @@ TEST(ProcessingParams, GivenBadValuesThenTheErrorNamesTheKey) {
     }
   };
   expect_key("range_window: hann", "range_window: kaiser", "range_window");
-  expect_key("threshold_db: 15.0", "threshold_db: -3", "range_cfar.threshold_db");
+  expect_key("threshold_db: 9.0", "threshold_db: -3", "range_cfar.threshold_db");
+  expect_key("peak_grouping: none", "peak_grouping: yes", "peak_grouping");
   expect_key("max_points: 64", "max_points: 64\nextra_key: 1", "extra_key");
   expect_key("max_range_m: 0.0", "max_range_m: 0.1", "max_range_m");
-  expect_key("mode: caso", "mode: os", "range_cfar.mode");
+  expect_key("mode: ca ", "mode: os ", "range_cfar.mode");
 }
 
 TEST(MakeWindow, GivenHannAndBlackmanThenEndpointsAndCentreAreTheTextbookValues) {
@@ -328,4 +331,39 @@ TEST(MakeWindow, GivenHannAndBlackmanThenEndpointsAndCentreAreTheTextbookValues)
   EXPECT_NEAR(b[0], 0.0, 1e-7);
   EXPECT_NEAR(b[1], 0.34, 1e-6);  // 0.42 - 0.5 cos(pi/2) + 0.08 cos(pi)
   EXPECT_NEAR(b[2], 1.0, 1e-6);
+}
+
+TEST(FmcwProcessor, GivenEachPeakGroupingThenOneTargetGivesOnePointPerPeakRangeBinOrCell) {
+  // GIVEN one target 3 m away receding at 1.2 m/s (about 2 Doppler bins), 30 dB, alone
+  const auto ant = synthetic::iwr1843_layout();
+  const Eigen::Vector3d u = Eigen::Vector3d(0.1, 0.2, 0.97).normalized();
+  const auto cube = synthetic::if_cube(profile(), ant, {synthetic::target(3.0, u, 1.2)},
+                                       kNoise30dB, 5);
+  auto run = [&](PeakGrouping g) {
+    ProcessingParams p = test_params();
+    p.peak_grouping = g;
+    FmcwProcessor chain(profile(), ant, p);
+    const auto pts = chain.process(cube);
+    return std::vector<RadarPoint>(pts.begin(), pts.end());
+  };
+  const double bin = kSpeedOfLight * profile().sample_rate_hz / (2.0 * profile().slope_hz_per_s *
+                                                                  256);
+  // WHEN processed with 3 x 3 grouping THEN one point
+  EXPECT_EQ(run(PeakGrouping::kRangeDoppler).size(), 1u);
+  // WHEN grouped along Doppler only THEN at most one point per range bin of the Hann main lobe
+  // and first sidelobes (+-2 and +-3 bins: this strong target's first sidelobes, -31 dB, pass
+  // the CFAR too): 2 to 7 points, each in the target's direction
+  const auto by_range = run(PeakGrouping::kDoppler);
+  EXPECT_GE(by_range.size(), 2u);
+  EXPECT_LE(by_range.size(), 7u);
+  for (const RadarPoint& p : by_range) {
+    EXPECT_LT(std::abs(p.range - 3.0), 3.5 * bin);
+    EXPECT_LT(angle_deg(xyz(p), u), 2.0);
+  }
+  // WHEN not grouped THEN every passing cell: more points (neighbouring Doppler cells too), all
+  // on the target's range
+  const auto all = run(PeakGrouping::kNone);
+  EXPECT_GT(all.size(), by_range.size());
+  for (const RadarPoint& p : all) EXPECT_LT(std::abs(p.range - 3.0), 3.5 * bin);
+  EXPECT_STREQ(to_string(PeakGrouping::kDoppler), "doppler");
 }

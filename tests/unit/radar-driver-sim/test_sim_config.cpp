@@ -50,8 +50,11 @@ TEST(RadarDriverConfig, GivenTheShippedFileThenItLoadsWithTheSimulatorSelected) 
   EXPECT_EQ(c.chirp_cfg, "config/radar/iwr1843_200hz.cfg");
   EXPECT_EQ(c.processing, "config/radar/processing_default.yaml");
   EXPECT_EQ(c.calibration, "config/calibration/pad_default.yaml");
+  EXPECT_EQ(c.uart.cli_device, "/dev/ttyACM0");
   EXPECT_EQ(c.uart.cli_baud, 115200);
   EXPECT_EQ(c.uart.data_baud, 921600);
+  EXPECT_TRUE(c.uart.send_cfg);
+  EXPECT_EQ(c.uart.cli_reply_timeout_s, 1.0);
   EXPECT_EQ(c.sim.scenario, "config/scenarios/indoor_default.yaml");
   EXPECT_EQ(c.sim.seed, 1u);
   // AND its simulator parameters are the documented defaults
@@ -81,6 +84,12 @@ TEST(RadarDriverConfig, GivenABadFileThenTheErrorNamesTheKey) {
   EXPECT_NE(error_of("source: sim", "source: camera").find("source"), std::string::npos);
   // A baud rate termios does not have (out of range)
   EXPECT_NE(error_of("data_baud: 921600", "data_baud: 10").find("uart.data_baud"),
+            std::string::npos);
+  // A CLI reply timeout of zero, and a send flag that is not a boolean
+  EXPECT_NE(error_of("cli_reply_timeout_s: 1.0", "cli_reply_timeout_s: 0.0")
+                .find("uart.cli_reply_timeout_s"),
+            std::string::npos);
+  EXPECT_NE(error_of("send_cfg: true", "send_cfg: maybe").find("uart.send_cfg"),
             std::string::npos);
   // A negative noise power
   EXPECT_NE(error_of("noise_power_counts2: 16.0", "noise_power_counts2: -1.0")
@@ -154,6 +163,43 @@ TEST(PointLabels, GivenScatterersThenEachPointTakesTheStrongestWithinTheGate) {
   EXPECT_EQ(labels[4].kind, PointLabelKind::kNoise);
   EXPECT_EQ(labels[4].scatterer, -1);
   EXPECT_LT(labels[0].match_distance, 1.0f);
+}
+
+TEST(PointLabels, GivenAChainWithoutClutterRemovalThenStaticReflectorsCompeteWithFullAmplitude) {
+  // GIVEN a slow drone centre (clutter removal would leave a tenth of it) and, 12 cm nearer and
+  // 20x stronger, a static reflector, for a chain that keeps the static scene
+  LabelMatchScales scales;
+  scales.clutter_removed = false;
+  std::vector<ScattererTruth> truth(2);
+  truth[0].kind = PointLabelKind::kDrone;
+  truth[0].range_m = 3.60;
+  truth[0].radial_velocity_mps = 0.05;
+  truth[0].amplitude = 5.0;
+  truth[0].effective_amplitude = 0.5;
+  truth[1].kind = PointLabelKind::kClutter;
+  truth[1].object_id = 3;
+  truth[1].range_m = 3.48;
+  truth[1].amplitude = 100.0;
+  truth[1].effective_amplitude = 0.0;
+  truth[1].is_static = true;
+  RadarPoint on_both, on_drone_only;
+  // (range scale 6.27 cm, gate 3: 3.52 m is 0.6 scales from the reflector and 1.3 from the
+  // drone; 3.70 m is 1.6 from the drone and 3.5, beyond the gate, from the reflector)
+  on_both.range = on_both.z = 3.52f;
+  on_drone_only.range = on_drone_only.z = 3.70f;
+  // WHEN labelled
+  std::vector<PointLabel> labels;
+  label_points(std::vector<RadarPoint>{on_both, on_drone_only}, truth, scales, labels);
+  // THEN the point between them is the reflector's (it puts the most power there); one the
+  // reflector is farther from is still the drone's
+  ASSERT_EQ(labels.size(), 2u);
+  EXPECT_EQ(labels[0].kind, PointLabelKind::kClutter);
+  EXPECT_EQ(labels[0].object_id, 3);
+  EXPECT_EQ(labels[1].kind, PointLabelKind::kDrone);
+  // AND with clutter removal the same reflector is no candidate
+  scales.clutter_removed = true;
+  label_points(std::vector<RadarPoint>{on_both}, truth, scales, labels);
+  EXPECT_EQ(labels[0].kind, PointLabelKind::kDrone);
 }
 
 TEST(PointLabels, GivenTheKindsThenTheirNamesAndTheDroneSplitAreStable) {

@@ -155,14 +155,16 @@ TEST(RadarSimulatorPointTargets, GivenTwoTargetsFurtherApartThanTheResolutionThe
   const double v1 = -3 * vb, v2 = 4 * vb;
   sim.set_point_targets({target(4.0, u, v1, rcs), target(4.0, u, v2, rcs)});
   sim.synthesize(0, cube, truth);
-  int found = 0;
+  // (the shipped chain reports every cell of a main lobe, not one point per peak: each target
+  // counts once however many of its cells pass)
+  bool found_v1 = false, found_v2 = false;
   for (const RadarPoint& p : chain.process(cube)) {
-    if (std::abs(p.range - 4.0) < res &&
-        (std::abs(p.doppler - v1) < 0.3 * vb || std::abs(p.doppler - v2) < 0.3 * vb)) {
-      ++found;
-    }
+    if (std::abs(p.range - 4.0) >= res) continue;
+    found_v1 = found_v1 || std::abs(p.doppler - v1) < 0.3 * vb;
+    found_v2 = found_v2 || std::abs(p.doppler - v2) < 0.3 * vb;
   }
-  EXPECT_EQ(found, 2);
+  EXPECT_TRUE(found_v1);
+  EXPECT_TRUE(found_v2);
 }
 
 TEST(RadarSimulatorPointTargets, GivenTheReferenceDroneRcsAt4mThenTheChainSnrIsRealistic) {

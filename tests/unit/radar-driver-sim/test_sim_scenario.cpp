@@ -3,6 +3,7 @@
 // UART round trip of a simulated run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -54,7 +55,7 @@ TEST(SimulatedRadarScenario, GivenTheIndoorDefaultThenNonDronePointsDominateAndD
   const int frames = 1600;
   RadarFrame frame;
   std::vector<PointLabel> labels;
-  std::size_t drone = 0, non_drone = 0;
+  std::size_t drone = 0, non_drone = 0, frames_with_drone = 0;
   Eigen::Vector3d offset_sum = Eigen::Vector3d::Zero();
   double sq_sum = 0.0;
   for (int k = 0; k < frames; ++k) {
@@ -62,6 +63,8 @@ TEST(SimulatedRadarScenario, GivenTheIndoorDefaultThenNonDronePointsDominateAndD
     ASSERT_TRUE(source.next(frame, labels));
     ASSERT_EQ(labels.size(), frame.points.size());
     const Eigen::Vector3d centre = world.drone(frame_mid_s(shipped_chirp(), t_ns)).p_W;
+    frames_with_drone += std::any_of(labels.begin(), labels.end(),
+                                     [](const PointLabel& l) { return is_target_drone(l.kind); });
     for (std::size_t i = 0; i < labels.size(); ++i) {
       if (!is_target_drone(labels[i].kind)) {
         ++non_drone;
@@ -74,18 +77,16 @@ TEST(SimulatedRadarScenario, GivenTheIndoorDefaultThenNonDronePointsDominateAndD
     }
   }
   // THEN non-drone points (clutter, multipath, noise) are about 70 % of all, as the paper's
-  // Fig. 2b reports (71.5 %)
+  // Fig. 2b reports (22 background points per frame, 71.5 % of all), within +-10 points per frame
   const double share = static_cast<double>(non_drone) / static_cast<double>(drone + non_drone);
+  const double non_drone_per_frame = static_cast<double>(non_drone) / frames;
   RecordProperty("drone_points", static_cast<int>(drone));
   RecordProperty("non_drone_points", static_cast<int>(non_drone));
   EXPECT_NEAR(share, 0.70, 0.10) << drone << " drone, " << non_drone << " non-drone points";
-  // AND, with one point per object and frame from this chain (peak grouping) and a drone that
-  // clutter removal hides while it moves slowly along the line of sight, the counts per frame
-  // are those of a few objects, not the paper's 22 + 9 (see the radar driver README)
-  const double per_frame = static_cast<double>(non_drone) / frames;
-  EXPECT_GT(per_frame, 0.3);
-  EXPECT_LT(per_frame, 5.0);
-  EXPECT_GT(static_cast<double>(drone) / frames, 0.15);
+  EXPECT_NEAR(non_drone_per_frame, 22.0, 10.0);
+  // AND the drone itself is seen in most frames, with several points per frame (Fig. 2b: ~9)
+  EXPECT_GT(static_cast<double>(frames_with_drone) / frames, 0.9);
+  EXPECT_GT(static_cast<double>(drone) / frames, 3.0);
   // AND the drone's points scatter about its true centre within its size
   ASSERT_GT(drone, 100u);
   const double rms = std::sqrt(sq_sum / static_cast<double>(drone));
@@ -195,7 +196,8 @@ TEST(SimulatedRadarScenario, GivenSpinningPropellersThenTheirMicroDopplerSpreads
 
 TEST(SimulatedRadarScenario, GivenADroneUnderTheNetThenItsGhostAppearsAtTheMirrorImageRange) {
   // GIVEN an M30T hovering at (1.2, 0, 3.6) m and swaying 0.5 m along x (so it moves enough to
-  // pass clutter removal), under the indoor net at 5 m; only its body and multipath synthesised
+  // pass clutter removal, where a chain has it), under the indoor net at 5 m; only its body and
+  // multipath synthesised
   const scenario::World world(hovering("dji_m30t", "[1.2, 0.0, 3.6]", 0.5, 2.0), 1);
   SimParams p = shipped_driver_config().sim.params;
   p.enable.propellers = p.enable.clutter = false;
@@ -204,30 +206,41 @@ TEST(SimulatedRadarScenario, GivenADroneUnderTheNetThenItsGhostAppearsAtTheMirro
   const double mesh_z = world.scene().ceiling_mesh->height_m;
   RadarFrame frame;
   std::vector<PointLabel> labels;
-  int ghosts = 0, near_mirror_range = 0;
+  int ghosts = 0, near_mirror_range = 0, double_ghosts = 0;
   for (int k = 0; k < 400; ++k) {
     const std::int64_t t_ns = source.next_frame_start_ns();
     ASSERT_TRUE(source.next(frame, labels));
     // By hand: the path radar -> drone -> net -> radar is |D - r| + |D' - r|, D' the drone's
-    // image (x, y, 2 z_mesh - z); the radar reports half of it as range.
+    // image (x, y, 2 z_mesh - z); the radar reports half of it as range. The double bounce
+    // radar -> net -> drone -> net -> radar is 2 |D' - r|: range |D' - r|.
     const Eigen::Vector3d D = world.drone(frame_mid_s(shipped_chirp(), t_ns)).p_W;
     const Eigen::Vector3d D_image(D.x(), D.y(), 2 * mesh_z - D.z());
     const double expected = 0.5 * ((D - r_W).norm() + (D_image - r_W).norm());
+    const double expected_double = (D_image - r_W).norm();
     for (std::size_t i = 0; i < labels.size(); ++i) {
       const ScattererTruth* t =
           labels[i].scatterer >= 0
               ? &source.last_truth()[static_cast<std::size_t>(labels[i].scatterer)]
               : nullptr;
       if (labels[i].kind != PointLabelKind::kMultipath || t == nullptr || t->part != -1) continue;
-      // THEN every ghost labelled as the net's single bounce lies at that range (within the
-      // body's extent about its centre)
+      // THEN every ghost labelled as a bounce off the net lies at the single or the double
+      // bounce's range (within the body's extent about its centre)
+      const double r = frame.points[i].range;
+      if (std::abs(r - expected_double) < std::abs(r - expected)) {
+        // (a centre h below the body's centre moves the single bounce's range by ~0, the
+        // double bounce's by +h: up to half the body's diagonal)
+        ++double_ghosts;
+        EXPECT_NEAR(r, expected_double, 0.5 * world.drone_model().size_m.norm()) << "frame " << k;
+        continue;
+      }
       ++ghosts;
-      EXPECT_NEAR(frame.points[i].range, expected, 0.25) << "frame " << k;
-      if (std::abs(frame.points[i].range - expected) < 0.1) ++near_mirror_range;
+      EXPECT_NEAR(r, expected, 0.25) << "frame " << k;
+      if (std::abs(r - expected) < 0.1) ++near_mirror_range;
     }
   }
-  // AND such ghosts are detected in a good share of the frames, most within 10 cm
+  // AND single-bounce ghosts are detected in a good share of the frames, most within 10 cm
   RecordProperty("ghosts", ghosts);
+  RecordProperty("double_bounce_ghosts", double_ghosts);
   RecordProperty("ghosts_within_10cm", near_mirror_range);
   EXPECT_GE(ghosts, 40);
   EXPECT_GE(near_mirror_range, ghosts / 2);

@@ -1,5 +1,8 @@
 #include "mmeloc/radar_driver/cfg_sender.hpp"
 
+#include <fstream>
+#include <sstream>
+
 #include "mmeloc/radar_driver/chirp_config.hpp"
 
 namespace mmeloc::radar_driver {
@@ -38,6 +41,8 @@ const char* to_string(CfgCommandReply::Status status) {
       return "done";
     case CfgCommandReply::Status::kError:
       return "error";
+    case CfgCommandReply::Status::kNotRecognized:
+      return "not recognized";
     case CfgCommandReply::Status::kTimeout:
       return "timeout";
     case CfgCommandReply::Status::kNoVerdict:
@@ -79,11 +84,60 @@ CfgSendResult send_cfg(LinePort& port, std::string_view cfg_text, const CfgSendO
         r.status = CfgCommandReply::Status::kError;
         break;
       }
+      // SDK 3.x cli.c: "'%s' is not recognized as a CLI command", then only the prompt.
+      if (s.find("is not recognized") != std::string_view::npos) {
+        r.status = CfgCommandReply::Status::kNotRecognized;
+        break;
+      }
     }
     if (r.status != CfgCommandReply::Status::kDone) {
       result.ok = false;
       if (options.stop_on_error) break;
     }
+  }
+  return result;
+}
+
+bool is_rejection(CfgCommandReply::Status status) {
+  return status == CfgCommandReply::Status::kError ||
+         status == CfgCommandReply::Status::kNotRecognized;
+}
+
+std::string describe_failure(std::string_view cfg_name, const CfgCommandReply& reply,
+                             const CfgSendOptions& options) {
+  std::string s(cfg_name);
+  s += ":" + std::to_string(reply.line) + ": ";
+  const std::string cmd = "\"" + reply.command + "\"";
+  switch (reply.status) {
+    case CfgCommandReply::Status::kDone:
+      return s + cmd + " accepted";
+    case CfgCommandReply::Status::kError:
+      return s + "sensor refused " + cmd + ": \"" + std::string(trim(reply.reply.back())) + "\"";
+    case CfgCommandReply::Status::kNotRecognized:
+      return s + "sensor does not know " + cmd + ": \"" + std::string(trim(reply.reply.back())) +
+             "\"";
+    case CfgCommandReply::Status::kTimeout:
+      s += "no \"Done\" for " + cmd + " within " + std::to_string(options.reply_timeout.count()) +
+           " ms";
+      break;
+    case CfgCommandReply::Status::kNoVerdict:
+      s += "no \"Done\" for " + cmd + " in " + std::to_string(options.max_reply_lines) +
+           " reply lines";
+      break;
+  }
+  if (reply.reply.empty()) return s + " (no reply at all)";
+  return s + " (last reply \"" + std::string(trim(reply.reply.back())) + "\")";
+}
+
+CfgSendResult send_cfg_file(LinePort& port, const std::string& cfg_file, CfgSendOptions options) {
+  std::ifstream in(cfg_file);
+  if (!in) throw std::runtime_error(cfg_file + ": cannot be read");
+  std::stringstream text;
+  text << in.rdbuf();
+  options.stop_on_error = true;
+  CfgSendResult result = send_cfg(port, text.str(), options);
+  if (const CfgCommandReply* f = result.first_failure()) {
+    throw CfgSendError(describe_failure(cfg_file, *f, options), *f);
   }
   return result;
 }

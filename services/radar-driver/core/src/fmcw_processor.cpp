@@ -93,6 +93,20 @@ double cfar_noise(CfarMode mode, double sum_a, int n_a, double sum_b, int n_b) {
 
 }  // namespace
 
+const char* to_string(PeakGrouping grouping) {
+  switch (grouping) {
+    case PeakGrouping::kNone:
+      return "none";
+    case PeakGrouping::kDoppler:
+      return "doppler";
+    case PeakGrouping::kRange:
+      return "range";
+    case PeakGrouping::kRangeDoppler:
+      return "range_doppler";
+  }
+  return "?";
+}
+
 std::vector<float> make_window(WindowType type, int n) {
   std::vector<float> w(static_cast<std::size_t>(std::max(n, 0)), 1.0f);
   if (n < 2 || type == WindowType::kRectangular) return w;
@@ -611,12 +625,15 @@ void FmcwProcessor::Impl::cfar() {
       const float noise_d = static_cast<float>(
           cfar_noise(dc.mode, sd_lo, dc.training_cells, sd_hi, dc.training_cells));
       if (!(cut > d_scale * noise_d)) continue;
-      if (params.peak_grouping) {
+      if (params.peak_grouping != PeakGrouping::kNone) {
+        const bool along_range = params.peak_grouping != PeakGrouping::kDoppler;
+        const bool along_doppler = params.peak_grouping != PeakGrouping::kRange;
         bool peak = true;
         for (int db = -1; db <= 1 && peak; ++db) {
           const int bb = b + db;
-          if (bb < 0 || bb >= nbins) continue;
+          if (bb < 0 || bb >= nbins || (db != 0 && !along_range)) continue;
           for (int dk = -1; dk <= 1; ++dk) {
+            if (dk != 0 && !along_doppler) continue;
             if ((db != 0 || dk != 0) && P(bb, wrap(k + dk)) > cut) {
               peak = false;
               break;

@@ -34,7 +34,12 @@ ProcessingParams parse_processing_params(const config::Reader& r) {
   p.static_clutter_removal = r.required<bool>("static_clutter_removal");
   p.range_cfar = parse_cfar(r.section("range_cfar"));
   p.doppler_cfar = parse_cfar(r.section("doppler_cfar"));
-  p.peak_grouping = r.required<bool>("peak_grouping");
+  const std::string grouping =
+      r.choice("peak_grouping", {"none", "doppler", "range", "range_doppler"});
+  p.peak_grouping = grouping == "none"      ? PeakGrouping::kNone
+                    : grouping == "doppler" ? PeakGrouping::kDoppler
+                    : grouping == "range"   ? PeakGrouping::kRange
+                                            : PeakGrouping::kRangeDoppler;
   p.min_range_m = r.required<double>("min_range_m", {0.0, 1000.0}, "m");
   p.max_range_m = r.required<double>("max_range_m", {0.0, 1000.0}, "m");
   if (p.max_range_m > 0.0 && p.max_range_m <= p.min_range_m) {

@@ -8,8 +8,10 @@
 
 namespace mmeloc::radar_driver {
 
-LabelMatchScales label_match_scales(const SimLabelParams& labels, const ChainFigures& figures) {
+LabelMatchScales label_match_scales(const SimLabelParams& labels, const ChainFigures& figures,
+                                    bool clutter_removed) {
   LabelMatchScales s;
+  s.clutter_removed = clutter_removed;
   s.range_m = labels.range_scale_bins * figures.range_bin_m;
   s.velocity_mps = labels.velocity_scale_bins * figures.velocity_bin_mps;
   s.angle_rad = labels.angle_scale_deg * std::numbers::pi / 180.0;
@@ -27,7 +29,8 @@ SimulatedRadarSource::SimulatedRadarSource(const scenario::World& world,
     : world_(&world),
       simulator_(world, calibration, chirp, params, seed),
       processor_(chirp, calibration.radar, processing),
-      scales_(label_match_scales(params.labels, processor_.figures())),
+      scales_(label_match_scales(params.labels, processor_.figures(),
+                                 processing.static_clutter_removal)),
       start_ns_(start_ns),
       period_ns_(std::llround(chirp.frame_period_s * 1e9)),
       cube_(simulator_.shape()) {}

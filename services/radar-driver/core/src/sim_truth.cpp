@@ -39,7 +39,8 @@ void label_points(std::span<const RadarPoint> points, std::span<const ScattererT
     int best = -1;
     for (std::size_t j = 0; j < truth.size(); ++j) {
       const ScattererTruth& s = truth[j];
-      if (s.is_static || !(s.effective_amplitude > 0.0)) continue;
+      const double a = scales.clutter_removed ? s.effective_amplitude : s.amplitude;
+      if ((scales.clutter_removed && s.is_static) || !(a > 0.0)) continue;
       const double dr = (p.range - s.range_m) / scales.range_m;
       if (std::abs(dr) > scales.gate) continue;
       double d2 = dr * dr;
@@ -51,7 +52,7 @@ void label_points(std::span<const RadarPoint> points, std::span<const ScattererT
       const double angle = std::acos(std::clamp(u.dot(s.direction_R), -1.0, 1.0));
       d2 += (angle / scales.angle_rad) * (angle / scales.angle_rad);
       if (d2 > gate2) continue;
-      const double score = s.effective_amplitude * std::exp(-0.5 * d2);
+      const double score = a * std::exp(-0.5 * d2);
       if (score > best_score) {
         best_score = score;
         best_d2 = d2;

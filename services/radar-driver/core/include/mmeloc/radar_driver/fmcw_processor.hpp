@@ -60,6 +60,16 @@ struct CfarParams {
   CfarMode mode = CfarMode::kCa;
 };
 
+/// Which neighbours a detection must not be weaker than to be reported (TI's per-direction
+/// `peakGroupingEn` of cfarCfg).
+enum class PeakGrouping {
+  kNone,          ///< every cell passing both CFARs
+  kDoppler,       ///< local maxima along Doppler (+-1 bin) at each range bin: a target is reported
+                  ///< once per range bin it covers, so an extended one keeps its depth
+  kRange,         ///< local maxima along range (+-1 bin) in each Doppler bin
+  kRangeDoppler,  ///< local maxima of the 3 x 3 range-Doppler neighbourhood: one per peak
+};
+
 /// FFTW planning effort: kMeasure times candidate algorithms once (slower construction, faster
 /// frames); kEstimate plans from heuristics.
 enum class FftPlanning { kEstimate, kMeasure };
@@ -73,7 +83,7 @@ struct ProcessingParams {
   bool static_clutter_removal = true;
   CfarParams range_cfar{2, 8, 15.0, CfarMode::kCaso};
   CfarParams doppler_cfar{1, 4, 10.0, CfarMode::kCa};
-  bool peak_grouping = true;  ///< keep only detections that are local maxima (3 x 3 cells)
+  PeakGrouping peak_grouping = PeakGrouping::kRangeDoppler;
   double min_range_m = 0.25;  ///< [m] nearer cells are not searched (DC and antenna coupling)
   double max_range_m = 0.0;   ///< [m] farther cells are not searched; 0: the chirp's max range
   int max_points = 128;       ///< strongest (by integrated power) kept when more are detected
@@ -152,6 +162,9 @@ class FmcwProcessor {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// "none", "doppler", "range", "range_doppler" (the YAML names).
+const char* to_string(PeakGrouping grouping);
 
 /// Window coefficients (symmetric): Hann 0.5 - 0.5 cos(2 pi n / (N - 1)), Blackman
 /// 0.42 - 0.5 cos(.) + 0.08 cos(2 .), rectangular 1.

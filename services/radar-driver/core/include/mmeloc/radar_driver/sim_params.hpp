@@ -26,7 +26,7 @@ namespace mmeloc::radar_driver {
 /// non-coherent sum over the antennas leaves the ratio to the noise floor unchanged.
 struct SimRadarEquationParams {
   double noise_power_counts2 = 16.0;  ///< [counts^2] complex noise power per IF sample (I, Q half)
-  double reference_snr_db = 30.0;     ///< [dB] matched-filter SNR of the reference target
+  double reference_snr_db = 33.0;     ///< [dB] matched-filter SNR of the reference target
   double reference_rcs_m2 = 0.01;     ///< [m^2] sigma_ref
   double reference_range_m = 4.0;     ///< [m] R_ref
   /// One-way power pattern of the patch antennas, G(theta) = cos^q(theta off boresight).
@@ -37,7 +37,7 @@ struct SimRadarEquationParams {
 /// The drone's scattering centres and propellers.
 struct SimDroneParams {
   /// Share of the drone's RCS carried by the blades (the rest by the body's centres).
-  double blade_rcs_fraction = 0.3;
+  double blade_rcs_fraction = 0.15;
   /// [1] points along each blade as fractions of its radius (tip = 1).
   std::vector<double> blade_point_radii = {0.55, 0.9};
   /// Aspect lobe of a centre: weight floor + (1 - floor) max(0, n . u_back)^p, n its outward

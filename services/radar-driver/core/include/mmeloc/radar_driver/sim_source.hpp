@@ -21,8 +21,10 @@ class World;
 
 namespace mmeloc::radar_driver {
 
-/// The label-matching scales of `labels` for a chain with these figures.
-LabelMatchScales label_match_scales(const SimLabelParams& labels, const ChainFigures& figures);
+/// The label-matching scales of `labels` for a chain with these figures, which removes static
+/// clutter or not (ProcessingParams::static_clutter_removal).
+LabelMatchScales label_match_scales(const SimLabelParams& labels, const ChainFigures& figures,
+                                    bool clutter_removed = true);
 
 class SimulatedRadarSource {
  public:

@@ -76,6 +76,10 @@ struct LabelMatchScales {
   double angle_rad = 0.1745;       ///< [rad]
   double max_velocity_mps = 4.93;  ///< [m/s] the chain's unambiguous +- velocity (wrapping)
   double gate = 3.0;               ///< [1]
+  /// The chain subtracts the per-frame mean (static clutter removal): a scatterer competes with
+  /// what survives it (effective_amplitude) and static reflectors are no candidates. Without it
+  /// every scatterer competes with its full amplitude.
+  bool clutter_removed = true;
 };
 
 /// Labels each point by the scatterer that most plausibly produced it.
@@ -84,9 +88,11 @@ struct LabelMatchScales {
 ///   d^2 = ((r_p - r_s) / s_r)^2 + (wrap(v_p - v_s) / s_v)^2 + (angle(u_p, u_s) / s_a)^2,
 /// wrap() folding into +-max_velocity (the chain aliases alike); the velocity term is left out
 /// for scatterers whose velocity spreads within the frame (blades). Candidates are the scatterers
-/// with d <= gate that are not static (clutter removal cancels those exactly); the point takes
-/// the candidate with the largest effective_amplitude exp(-d^2 / 2), i.e. the one that puts the
-/// most power into its cell under a Gaussian resolution cell. Without a candidate it is noise.
+/// with d <= gate that are not static (clutter removal cancels those exactly; with
+/// `clutter_removed` false static ones are candidates too); the point takes the candidate with
+/// the largest effective_amplitude exp(-d^2 / 2) (amplitude exp(-d^2 / 2) without clutter
+/// removal), i.e. the one that puts the most power into its cell under a Gaussian resolution
+/// cell. Without a candidate it is noise.
 void label_points(std::span<const RadarPoint> points, std::span<const ScattererTruth> truth,
                   const LabelMatchScales& scales, std::vector<PointLabel>& labels);
 

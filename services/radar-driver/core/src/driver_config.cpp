@@ -1,4 +1,4 @@
-#include "mmeloc/radar_driver/sim_driver_config.hpp"
+#include "mmeloc/radar_driver/driver_config.hpp"
 
 #include "mmeloc/config/reader.hpp"
 
@@ -49,6 +49,7 @@ RadarDriverConfig parse_radar_driver_config(const config::Reader& r) {
   c.uart.data_device = required_path(u, "data_device");
   c.uart.data_baud = u.required<int>("data_baud", kBaud, "baud");
   c.uart.send_cfg = u.required<bool>("send_cfg");
+  c.uart.cli_reply_timeout_s = u.required<double>("cli_reply_timeout_s", {0.01, 60.0}, "s");
 
   const Reader d = r.section("dca1000");
   c.dca1000.file = required_path(d, "file");
