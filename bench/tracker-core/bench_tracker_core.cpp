@@ -8,6 +8,8 @@
 //    structure, landing choice, outputs); counters p50_us / p90_us / p99_us / max_us of the wall
 //    time per slice after the first 100 ms, and cpu_p50_us / cpu_p99_us of the thread's CPU time
 //    (the same without preemption by other processes); target p99 <= 0.5 ms per 1 ms slice.
+//  - BM_EventPathSim / BM_CctSliceSim: the same on 1 s of the simulated indoor default (the
+//    drivers' simulators through tracker_eval::simulate_inputs), scans in arrival order.
 #include <benchmark/benchmark.h>
 
 #include <ctime>
@@ -21,6 +23,7 @@
 #include "mmeloc/tracker/grid_detector.hpp"
 #include "mmeloc/tracker/micro_motion.hpp"
 #include "mmeloc/tracker/sae_filter.hpp"
+#include "mmeloc/tracker_eval/evaluation.hpp"
 #include "synthetic.hpp"
 
 namespace tr = mmeloc::tracker;
@@ -215,6 +218,137 @@ void BM_CctSlice(benchmark::State& state) {
   state.counters["stream_Mev_s"] = static_cast<double>(s.events.size()) / 1e6;
 }
 BENCHMARK(BM_CctSlice)->Unit(benchmark::kMillisecond);
+
+// The simulated indoor default (the event-driver's and radar-driver's own simulators, 1 s from
+// the first window in which the drone stays 100 px inside the image: ~3.4 M ev/s with the
+// drone, the mesh and 22 % background; ~30 radar points per scan), in arrival order.
+struct SimStream {
+  std::vector<test::Event> events;
+  std::vector<std::size_t> slice_end;
+  std::vector<std::int64_t> slice_end_ns;
+  struct Scan {
+    std::int64_t stamp_ns;
+    std::vector<mmeloc::radar_driver::RadarPoint> points;
+    std::size_t before_slice;  // delivered before this slice
+  };
+  std::vector<Scan> scans;
+  std::int64_t span_us = 0;
+};
+
+const SimStream& sim_stream() {
+  static const SimStream s = [] {
+    SimStream out;
+    mmeloc::tracker_eval::EvalOptions o;
+    o.root_dir = MMELOC_SOURCE_DIR;
+    o.scenario_file = "config/scenarios/indoor_default.yaml";
+    o.seconds = 1.0;
+    o.start_s = mmeloc::tracker_eval::find_in_view_window(o, o.seconds, 100.0, 0.0, 20.0);
+    mmeloc::tracker_eval::simulate_inputs(
+        o,
+        [&](std::int64_t, std::int64_t end_us, std::span<const test::Event> ev) {
+          out.events.insert(out.events.end(), ev.begin(), ev.end());
+          out.slice_end.push_back(out.events.size());
+          out.slice_end_ns.push_back(end_us * 1000);
+        },
+        [&](std::int64_t stamp, std::span<const mmeloc::radar_driver::RadarPoint> pts) {
+          out.scans.push_back({stamp, {pts.begin(), pts.end()}, out.slice_end.size()});
+        });
+    out.span_us = std::llround(o.seconds * 1e6);
+    return out;
+  }();
+  return s;
+}
+
+void BM_EventPathSim(benchmark::State& state) {
+  const SimStream& s = sim_stream();
+  tr::SaeFilter sae(params().sae, kW, kH);
+  tr::GridDetector grid(params().grid, kW, kH);
+  tr::MicroMotionHistogram hist(params().micro_motion, kW, kH);
+  std::int64_t offset = 0;
+  std::size_t proposals = 0;
+  for (auto _ : state) {
+    std::size_t begin = 0;
+    for (std::size_t i = 0; i < s.slice_end.size(); ++i) {
+      const std::size_t end = s.slice_end[i];
+      for (std::size_t k = begin; k < end; ++k) {
+        const test::Event& e = s.events[k];
+        if (k + kPrefetch < end) sae.prefetch(s.events[k + kPrefetch].x, s.events[k + kPrefetch].y);
+        const std::int64_t t = e.t_us + offset;
+        if (sae.process(t, e.x, e.y, e.p) == tr::EventFilterResult::kKept) {
+          grid.add(t, e.x, e.y, e.p);
+          hist.add(t, e.x, e.y, e.p);
+        }
+      }
+      begin = end;
+      const std::int64_t now = s.slice_end_ns[i] / 1000 + offset;
+      proposals += grid.detect(now).size();
+      hist.advance(now);
+    }
+    offset += s.span_us;
+  }
+  benchmark::DoNotOptimize(proposals);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(s.events.size()));
+  state.counters["stream_Mev_s"] = static_cast<double>(s.events.size()) / 1e6;
+}
+BENCHMARK(BM_EventPathSim)->Unit(benchmark::kMillisecond);
+
+void BM_CctSliceSim(benchmark::State& state) {
+  const SimStream& s = sim_stream();
+  mmeloc::stats::LatencyHistogram latency;
+  mmeloc::stats::LatencyHistogram cpu;
+  std::size_t measurements = 0;
+  tr::Cct cct(params(), calibration());
+  std::vector<test::Event> slice;
+  std::int64_t offset_us = 0;
+  int slice_count = 0;
+  for (auto _ : state) {
+    std::size_t begin = 0, next_scan = 0;
+    for (std::size_t i = 0; i < s.slice_end.size(); ++i) {
+      const std::size_t end = s.slice_end[i];
+      state.PauseTiming();
+      slice.assign(s.events.begin() + static_cast<std::ptrdiff_t>(begin),
+                   s.events.begin() + static_cast<std::ptrdiff_t>(end));
+      for (test::Event& e : slice) e.t_us += offset_us;
+      state.ResumeTiming();
+      const std::int64_t c0 = thread_cpu_ns();
+      const std::int64_t t0 = mmeloc::stats::monotonic_ns();
+      while (next_scan < s.scans.size() && s.scans[next_scan].before_slice <= i) {
+        cct.feed_radar(s.scans[next_scan].stamp_ns + offset_us * 1000, s.scans[next_scan].points);
+        ++next_scan;
+      }
+      const auto m = cct.feed_events(slice, s.slice_end_ns[i] + offset_us * 1000);
+      const std::int64_t t1 = mmeloc::stats::monotonic_ns();
+      const std::int64_t c1 = thread_cpu_ns();
+      if (slice_count++ >= 100) {
+        latency.record(static_cast<std::uint64_t>(t1 - t0));
+        cpu.record(static_cast<std::uint64_t>(c1 - c0));
+      }
+      measurements += m.has_value();
+      begin = end;
+    }
+    offset_us += s.span_us;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(s.events.size()));
+  state.counters["p50_us"] = 1e-3 * static_cast<double>(latency.percentile(0.50));
+  state.counters["p90_us"] = 1e-3 * static_cast<double>(latency.percentile(0.90));
+  state.counters["p99_us"] = 1e-3 * static_cast<double>(latency.percentile(0.99));
+  state.counters["max_us"] = 1e-3 * static_cast<double>(latency.max());
+  state.counters["cpu_p50_us"] = 1e-3 * static_cast<double>(cpu.percentile(0.50));
+  state.counters["cpu_p99_us"] = 1e-3 * static_cast<double>(cpu.percentile(0.99));
+  state.counters["measured_share"] = static_cast<double>(measurements) /
+                                     static_cast<double>(state.iterations() * s.slice_end.size());
+  state.counters["stream_Mev_s"] = static_cast<double>(s.events.size()) / 1e6;
+  state.counters["radar_pts_per_scan"] =
+      s.scans.empty() ? 0.0
+                      : [&] {
+                          std::size_t n = 0;
+                          for (const auto& sc : s.scans) n += sc.points.size();
+                          return static_cast<double>(n) / static_cast<double>(s.scans.size());
+                        }();
+}
+BENCHMARK(BM_CctSliceSim)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -12,8 +12,10 @@ sae:
   T_k_us: 1000            # [us] T_k
   # Neighbour support: kept only if one of the 8 neighbours fired less than T_n before. At the
   # EVK4's ~1 ev/px/s background rate an isolated noise event passes with probability ~8 x T_n
-  # x 1/s = 1.6 %; a moving edge's neighbours fire within tens of us.
-  T_n_us: 2000            # [us] T_n
+  # x 1/s = 3.2 %; a moving edge's neighbours fire within tens of us, but the sparse events of
+  # a rotor disc's rim and the airframe's low-contrast edges come up to a blade pass (3.6 ms)
+  # apart: T_n = 2 ms dropped 3 % of the drone's events on the simulated indoor default, 4 ms 1 %.
+  T_n_us: 4000            # [us] T_n
 
 grid:
   c_w_px: 16              # [px] c_w, cell width (80 cells across the EVK4)
@@ -40,6 +42,11 @@ kalman:
   sigma_centre_px: 2.0    # [px] proposal centre noise (the window's event extent jitters)
   sigma_size_px: 4.0      # [px] proposal width/height noise
   sigma_init_velocity_px_s: 500.0  # [px/s] velocity uncertainty of a new track
+  # A ball crossing the drone merges with it into one proposal of several times its area for a
+  # few ms (background_severe): a confirmed track takes no proposal whose area differs from its
+  # prediction's by more than this factor, and coasts instead. A descending drone's box grows by
+  # well under 1 % per slice.
+  max_area_ratio: 2.0     # [1]
 
 radar:
   min_range_m: 0.3        # [m] nearer points are antenna leakage / the pad itself
@@ -60,8 +67,9 @@ alignment:
   range_gate_m: 0.4       # [m] depth extent of one object's points (drone ~0.4 m wide)
   min_points: 1           # [points] an object cluster needs at least this many
   # The cloud is sparse: a drone missing from a few consecutive scans is still radar-supported.
-  # Counted in scans (10 = 50 ms at 200 Hz): while no scan arrives nothing is lost.
-  support_hold_scans: 10  # [scans]
+  # Counted in scans (40 = 200 ms at 200 Hz, the radar timeout): while no scan arrives nothing is
+  # lost. The simulated indoor default misses the drone for 50-150 ms now and then.
+  support_hold_scans: 40  # [scans]
 
 micro_motion:
   bin_px: 5               # [px] the paper's 5 x 5 px bins
@@ -90,7 +98,13 @@ classifier:
   evidence_alpha: 0.2     # [1] running average weight of each new micro-motion/symmetry score
   micro_motion_min: 0.3   # [0..1] running micro-motion score of a drone
   symmetry_min: 0.4       # [0..1] running symmetry score of a drone
-  release_ratio: 0.7      # [1] a drone stays one until a score drops below 0.7 x its minimum
+  release_ratio: 0.7      # [1] a drone stays one until its micro-motion drops below 0.7 x its minimum
+  # A drone's rotor layout does not change, only how well a 10 ms window shows it (front and rear
+  # discs overlapping, the drone near the image edge or half occluded: running symmetry 0.1-0.3
+  # for hundreds of ms on the simulated indoor default), while the spinning rotors keep their
+  # micro-motion. 0 = once its structure has been seen, a drone stays one on micro-motion and
+  # radar support alone.
+  symmetry_release_ratio: 0.0  # [1]
   require_radar: true     # a drone needs radar support unless the radar is silent
 
 landing:

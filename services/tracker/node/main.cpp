@@ -5,6 +5,7 @@
 
 #include "mmeloc/app/main.hpp"
 #include "mmeloc/dds/health_publisher.hpp"
+#include "mmeloc/dds/node_cli.hpp"
 #include "mmeloc/dds/node_config.hpp"
 #include "mmeloc/dds/participant.hpp"
 #include "mmeloc/dds/shutdown_signal.hpp"
@@ -36,13 +37,11 @@ int main(int argc, char** argv) {
     std::string config_file = "config/tracker/tracker.yaml";
     std::string calibration_file = "config/calibration/pad_default.yaml";
     std::string pad_file = "config/pads/pad_A.yaml";
-    std::string pad_override;
-    int domain_override = -1;
+    mdds::NodeDdsOverrides overrides;
     cli.add_option("--config", config_file, "tracker YAML");
     cli.add_option("--calibration", calibration_file, "pad calibration YAML");
     cli.add_option("--pad-config", pad_file, "pad YAML (DDS domain, pad id, QoS file)");
-    cli.add_option("--pad", pad_override, "pad id (overrides the pad file)");
-    cli.add_option("--domain", domain_override, "DDS domain id (overrides the pad file)");
+    mdds::add_node_dds_options(cli, overrides);
     try {
       cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -52,15 +51,8 @@ int main(int argc, char** argv) {
     const tracker::Params params = tracker::load_params(config_file);
     const geometry::Calibration calibration = geometry::load_calibration(calibration_file);
     mdds::NodeDdsConfig dds_cfg = mdds::load_node_dds_config(pad_file);
-    if (!pad_override.empty()) dds_cfg.pad_id = pad_override;
-    if (domain_override >= 0) dds_cfg.domain_id = domain_override;
-    std::string partition;
-    try {
-      partition = dds_cfg.partition();
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "mmeloc-tracker: --pad: %s\n", e.what());
-      return app::ExitCode::kConfigError;
-    }
+    overrides.apply(dds_cfg);
+    const std::string partition = dds_cfg.partition();
 
     tracker::Cct cct(params, calibration);
     std::mutex cct_mutex;  // the event and radar callbacks run on different DDS threads
@@ -125,6 +117,32 @@ int main(int argc, char** argv) {
     health.add_output(measurement_writer);
     health.add_output(tracks_writer);
     health.add_counter("measurements", [&] { return measurements.load(); });
+    // Bad input the core skipped, per kind (tracking goes on with what is left).
+    auto core_counter = [&](std::uint64_t tracker::Counters::*field) {
+      return [&cct, &cct_mutex, field] {
+        std::lock_guard lock(cct_mutex);
+        return cct.counters().*field;
+      };
+    };
+    health.add_counter("events_out_of_range", core_counter(&tracker::Counters::events_out_of_range));
+    health.add_counter("events_time_backwards",
+                       core_counter(&tracker::Counters::events_time_backwards));
+    health.add_counter("events_after_slice", core_counter(&tracker::Counters::events_after_slice));
+    health.add_counter("slices_time_backwards",
+                       core_counter(&tracker::Counters::slices_time_backwards));
+    health.add_counter("radar_scans_time_backwards",
+                       core_counter(&tracker::Counters::radar_scans_time_backwards));
+    health.add_counter("radar_points_non_finite",
+                       core_counter(&tracker::Counters::radar_points_non_finite));
+    health.add_counter("radar_points_out_of_range",
+                       core_counter(&tracker::Counters::radar_points_out_of_range));
+    health.add_counter("radar_points_inconsistent",
+                       core_counter(&tracker::Counters::radar_points_inconsistent));
+    health.add_counter("clock_resets", core_counter(&tracker::Counters::clock_resets));
+    health.add_counter("slices_without_radar",
+                       core_counter(&tracker::Counters::slices_without_radar));
+    health.add_counter("radar_only_measurements",
+                       core_counter(&tracker::Counters::radar_only_measurements));
     health.start();
     health.set_status(msg::HEALTH_OK, "tracking");
     spdlog::info("tracker: pad {} running", dds_cfg.pad_id);
@@ -135,6 +153,23 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(events_reader.counters().received),
                 static_cast<unsigned long long>(radar_reader.counters().received),
                 static_cast<unsigned long long>(measurements.load()));
+    {
+      std::lock_guard lock(cct_mutex);
+      const tracker::Counters& c = cct.counters();
+      std::printf(
+          "tracker: skipped %llu events out of range, %llu back in time, %llu after their slice; "
+          "%llu slices and %llu scans back in time; %llu radar points non-finite, %llu out of "
+          "range, %llu inconsistent; %llu clock resets\n",
+          static_cast<unsigned long long>(c.events_out_of_range),
+          static_cast<unsigned long long>(c.events_time_backwards),
+          static_cast<unsigned long long>(c.events_after_slice),
+          static_cast<unsigned long long>(c.slices_time_backwards),
+          static_cast<unsigned long long>(c.radar_scans_time_backwards),
+          static_cast<unsigned long long>(c.radar_points_non_finite),
+          static_cast<unsigned long long>(c.radar_points_out_of_range),
+          static_cast<unsigned long long>(c.radar_points_inconsistent),
+          static_cast<unsigned long long>(c.clock_resets));
+    }
     return app::ExitCode::kOk;
   });
 }

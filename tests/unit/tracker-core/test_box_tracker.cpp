@@ -126,3 +126,31 @@ TEST(BoxTracker, GivenNoOverlapWhenAssociatingThenANewTrack) {
   EXPECT_EQ(tracker.tracks()[0].proposal, -1);
   EXPECT_EQ(tracker.tracks()[1].proposal, 0);
 }
+
+// GIVEN a confirmed 40 x 40 track  WHEN an object crossing it merges with it into one proposal of
+// four times its area  THEN the track does not take it (it coasts on its prediction), the merged
+// proposal starts a track of its own, and the next proposal of the track's own size is its again
+TEST(BoxTracker, GivenAConfirmedTrackWhenAMergedProposalFourTimesItsAreaComesThenItCoasts) {
+  KalmanParams kp;
+  kp.max_area_ratio = 2.0;
+  BoxTracker tracker(kp);
+  for (int k = 1; k <= 5; ++k) {
+    const Proposal p = proposal(100, 100, 40, 40);
+    tracker.update(k * kMs, std::span(&p, 1));
+  }
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  ASSERT_EQ(tracker.tracks()[0].state, TrackState::kConfirmed);
+  const std::uint32_t id = tracker.tracks()[0].id;
+  const Proposal merged = proposal(120, 120, 80, 80);  // IoU with the track 0.25 > 0.1
+  tracker.update(6 * kMs, std::span(&merged, 1));
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  EXPECT_EQ(tracker.tracks()[0].id, id);
+  EXPECT_EQ(tracker.tracks()[0].state, TrackState::kCoasting);
+  EXPECT_EQ(tracker.tracks()[0].proposal, -1);
+  EXPECT_EQ(tracker.tracks()[1].proposal, 0);
+  EXPECT_NEAR(tracker.tracks()[0].box().cx(), 100.0, 0.5);
+  const Proposal own = proposal(101, 100, 40, 40);
+  tracker.update(7 * kMs, std::span(&own, 1));
+  EXPECT_EQ(tracker.tracks()[0].proposal, 0);
+  EXPECT_EQ(tracker.tracks()[0].state, TrackState::kConfirmed);
+}

@@ -48,7 +48,7 @@ std::string replace(std::string text, const std::string& from, const std::string
 TEST(TrackerParams, GivenTheShippedFileWhenLoadedThenTheDocumentedValues) {
   const Params p = mmeloc::tracker::load_params(kShipped);
   EXPECT_EQ(p.sae.T_k_us, 1000);
-  EXPECT_EQ(p.sae.T_n_us, 2000);
+  EXPECT_EQ(p.sae.T_n_us, 4000);
   EXPECT_EQ(p.grid.c_w_px, 16);
   EXPECT_EQ(p.grid.c_h_px, 16);
   EXPECT_EQ(p.grid.c_thres_events, 20);
@@ -61,7 +61,7 @@ TEST(TrackerParams, GivenTheShippedFileWhenLoadedThenTheDocumentedValues) {
   EXPECT_DOUBLE_EQ(p.radar.max_age_ms, 25.0);
   EXPECT_DOUBLE_EQ(p.radar.timeout_ms, 200.0);
   EXPECT_DOUBLE_EQ(p.alignment.perp_base_m, 0.2);
-  EXPECT_EQ(p.alignment.support_hold_scans, 10);
+  EXPECT_EQ(p.alignment.support_hold_scans, 40);
   EXPECT_EQ(p.micro_motion.bin_px, 5);
   EXPECT_EQ(p.micro_motion.window_us, 10000);
   EXPECT_EQ(p.micro_motion.bin_min_events, 40);
@@ -84,18 +84,22 @@ TEST(TrackerParams, GivenTheShippedFileWhenParsedThenItEqualsTheStructDefaults) 
   EXPECT_EQ(file.grid.c_thres_events, defaults.grid.c_thres_events);
   EXPECT_EQ(file.kalman.max_misses, defaults.kalman.max_misses);
   EXPECT_DOUBLE_EQ(file.kalman.accel_psd_px2_s3, defaults.kalman.accel_psd_px2_s3);
+  EXPECT_DOUBLE_EQ(file.kalman.max_area_ratio, defaults.kalman.max_area_ratio);
   EXPECT_DOUBLE_EQ(file.alignment.angle_margin_deg, defaults.alignment.angle_margin_deg);
   EXPECT_EQ(file.micro_motion.min_box_events, defaults.micro_motion.min_box_events);
   EXPECT_DOUBLE_EQ(file.structure.mirror_sigma, defaults.structure.mirror_sigma);
   EXPECT_DOUBLE_EQ(file.classifier.symmetry_min, defaults.classifier.symmetry_min);
   EXPECT_DOUBLE_EQ(file.classifier.release_ratio, defaults.classifier.release_ratio);
+  EXPECT_DOUBLE_EQ(file.classifier.symmetry_release_ratio,
+                   defaults.classifier.symmetry_release_ratio);
+  EXPECT_EQ(file.alignment.support_hold_scans, defaults.alignment.support_hold_scans);
   EXPECT_EQ(file.landing.switch_slices, defaults.landing.switch_slices);
   EXPECT_DOUBLE_EQ(file.input.radar_only_gate_m, defaults.input.radar_only_gate_m);
 }
 
 TEST(TrackerParams, GivenAnUnknownKeyWhenParsedThenTheErrorNamesIt) {
   const std::string e =
-      error_of(replace(shipped_text(), "  T_n_us: 2000", "  T_n_us: 2000\n  T_x_us: 5"));
+      error_of(replace(shipped_text(), "  T_n_us: 4000", "  T_n_us: 4000\n  T_x_us: 5"));
   EXPECT_NE(e.find("sae.T_x_us"), std::string::npos) << e;
 }
 

@@ -66,7 +66,12 @@ void BoxTracker::update(std::int64_t t_ns, std::span<const Proposal> proposals) 
   pairs_.clear();
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     const Box predicted = tracks_[i].box();
+    const bool gate_size = tracks_[i].state != TrackState::kTentative;
     for (std::size_t j = 0; j < proposals.size(); ++j) {
+      if (gate_size) {
+        const double a = proposals[j].box.area(), ap = predicted.area();
+        if (a > params_.max_area_ratio * ap || a * params_.max_area_ratio < ap) continue;
+      }
       const double o = iou(predicted, proposals[j].box);
       if (o >= params_.iou_threshold && o > 0.0) {
         pairs_.push_back({o, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});

@@ -185,10 +185,13 @@ std::optional<DroneMeasurement> Cct::feed_events(std::span<const event_driver::E
     Evidence& ev = evidence_[k];
     const KfTrack& t = tracker_.tracks()[k];
     const bool live = t.state == TrackState::kConfirmed || t.state == TrackState::kCoasting;
-    const double keep = ev.is_drone ? params_.classifier.release_ratio : 1.0;
+    // Hysteresis: a drone keeps its role down to release_ratio x the micro-motion minimum and
+    // symmetry_release_ratio x the symmetry minimum (its structure, once seen, does not change).
+    const double keep_micro = ev.is_drone ? params_.classifier.release_ratio : 1.0;
+    const double keep_sym = ev.is_drone ? params_.classifier.symmetry_release_ratio : 1.0;
     ev.is_drone = live && radar_supported(ev, radar_silent) &&
-                  ev.micro >= keep * params_.classifier.micro_motion_min &&
-                  ev.symmetry >= keep * params_.classifier.symmetry_min;
+                  ev.micro >= keep_micro * params_.classifier.micro_motion_min &&
+                  ev.symmetry >= keep_sym * params_.classifier.symmetry_min;
   }
 
   // 6. The landing drone.

@@ -30,6 +30,7 @@ Params parse_params(const config::Reader& r) {
   p.kalman.sigma_size_px = k.required<double>("sigma_size_px", {1e-3, 1000.0}, "px");
   p.kalman.sigma_init_velocity_px_s =
       k.required<double>("sigma_init_velocity_px_s", {1e-3, 1e6}, "px/s");
+  p.kalman.max_area_ratio = k.required<double>("max_area_ratio", {1.0, 1e6});
 
   const auto rd = r.section("radar");
   p.radar.min_range_m = rd.required<double>("min_range_m", {0.0, 100.0}, "m");
@@ -80,6 +81,8 @@ Params parse_params(const config::Reader& r) {
   p.classifier.micro_motion_min = c.required<double>("micro_motion_min", {0.0, 1.0});
   p.classifier.symmetry_min = c.required<double>("symmetry_min", {0.0, 1.0});
   p.classifier.release_ratio = c.required<double>("release_ratio", {0.0, 1.0});
+  p.classifier.symmetry_release_ratio =
+      c.required<double>("symmetry_release_ratio", {0.0, 1.0});
   p.classifier.require_radar = c.required<bool>("require_radar");
 
   const auto l = r.section("landing");

@@ -21,7 +21,7 @@ struct SaeParams {
   /// earlier does not update t_r and is dropped (burst thinning).
   std::int64_t T_k_us = 1000;
   /// [us] T_n: an event is kept only if one of its 8 neighbours fired less than T_n earlier.
-  std::int64_t T_n_us = 2000;
+  std::int64_t T_n_us = 4000;
 };
 
 /// Grid-based detection (§4.1.2).
@@ -48,6 +48,11 @@ struct KalmanParams {
   double sigma_centre_px = 2.0;             ///< [px] measurement noise of a proposal's centre
   double sigma_size_px = 4.0;               ///< [px] measurement noise of a proposal's width/height
   double sigma_init_velocity_px_s = 500.0;  ///< [px/s] velocity uncertainty at birth
+  /// [1] a confirmed track takes no proposal whose area differs from its predicted box's by more
+  /// than this factor: when another object crosses the drone their events merge into one large
+  /// proposal for a few ms, which would otherwise drag the drone's track onto the other object
+  /// (the track coasts instead, and the merged proposal starts a track of its own).
+  double max_area_ratio = 2.0;
 };
 
 /// Radar tracking model (§4.1.1) and the radar input checks.
@@ -71,7 +76,7 @@ struct AlignmentParams {
   /// [scans] a box stays radar-supported through this many consecutive scans without an aligned
   /// point (sparse clouds miss the drone now and then). Counted in scans, not time, so a radar
   /// gap does not demote a drone before the radar counts as silent.
-  int support_hold_scans = 10;
+  int support_hold_scans = 40;
 };
 
 /// Periodic micro-motion extraction (§4.1.3 (i)).
@@ -108,6 +113,11 @@ struct ClassifierParams {
   /// [1] hysteresis: a drone stays one until a running score falls below this fraction of its
   /// minimum (scores hovering at a threshold would otherwise make the drone flicker).
   double release_ratio = 0.7;
+  /// [1] the same for the symmetry score once a track is a drone. A drone's rotor layout does not
+  /// change, only how well a window shows it (discs overlapping, leaving the view, occluded), while
+  /// spinning rotors keep their micro-motion: 0 keeps a drone on micro-motion and radar support
+  /// alone once its structure has been seen.
+  double symmetry_release_ratio = 0.0;
   /// A drone needs radar support while the radar is not silent (a box with no radar point is
   /// noise, §4.1.3).
   bool require_radar = true;
