@@ -1,0 +1,14 @@
+# Recorder core: links SQLite and common only, no DDS.
+find_package(SQLite3 REQUIRED)
+
+mmeloc_add_library(NAME recorder_core
+  SOURCES
+    src/bag.cpp
+    src/split_writer.cpp
+    src/gap_tracker.cpp
+    src/cdr_header.cpp
+    src/mcap_writer.cpp
+    src/trajectory.cpp
+    src/params.cpp
+  PUBLIC_LINK mmeloc::config
+  PRIVATE_LINK SQLite::SQLite3 spdlog::spdlog)

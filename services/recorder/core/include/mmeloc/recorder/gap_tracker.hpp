@@ -1,0 +1,32 @@
+#pragma once
+// Sequence gaps per (topic, writer): every DDS writer numbers its samples 1, 2, 3, ... (RTPS
+// sequence numbers), so a jump from n to n + k + 1 means k samples of that writer were not
+// received. A sequence number that goes backwards (a writer restarted with the same GUID) restarts
+// the count.
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <utility>
+
+namespace mmeloc::recorder {
+
+struct Gap {
+  std::uint64_t first_missing = 0;  ///< first sequence number not received
+  std::uint64_t missing = 0;        ///< how many
+};
+
+class GapTracker {
+ public:
+  /// Notes sample `seq` of `writer` on `topic`; returns the gap before it (missing == 0: none).
+  /// The first sample seen of a writer opens no gap (the recorder may have joined late).
+  Gap observe(std::size_t topic, const std::string& writer, std::uint64_t seq);
+  /// Samples missing so far on `topic` (every writer).
+  std::uint64_t missing(std::size_t topic) const;
+
+ private:
+  std::map<std::pair<std::size_t, std::string>, std::uint64_t> last_;
+  std::map<std::size_t, std::uint64_t> missing_;
+};
+
+}  // namespace mmeloc::recorder

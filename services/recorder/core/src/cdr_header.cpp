@@ -1,0 +1,65 @@
+#include "mmeloc/recorder/cdr_header.hpp"
+
+#include <cstring>
+
+namespace mmeloc::recorder {
+
+namespace {
+
+class CdrCursor {
+ public:
+  CdrCursor(std::span<const std::uint8_t> body, bool little) : body_(body), little_(little) {}
+
+  bool align(std::size_t n) {
+    pos_ = (pos_ + n - 1) / n * n;
+    return pos_ <= body_.size();
+  }
+  template <class T>
+  bool read(T& out) {
+    if (!align(sizeof(T)) || pos_ + sizeof(T) > body_.size()) return false;
+    std::uint8_t bytes[sizeof(T)];
+    std::memcpy(bytes, body_.data() + pos_, sizeof(T));
+    if (!little_) {
+      for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
+    }
+    std::memcpy(&out, bytes, sizeof(T));
+    pos_ += sizeof(T);
+    return true;
+  }
+  /// CDR string: uint32 length including the terminating NUL, then the characters.
+  bool read_string(std::string& out, std::size_t bound) {
+    std::uint32_t length = 0;
+    if (!read(length) || length == 0 || length - 1 > bound || pos_ + length > body_.size()) {
+      return false;
+    }
+    out.assign(reinterpret_cast<const char*>(body_.data() + pos_), length - 1);
+    pos_ += length;
+    return true;
+  }
+
+ private:
+  std::span<const std::uint8_t> body_;
+  bool little_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace
+
+std::optional<HeaderFields> decode_header(std::span<const std::uint8_t> cdr) {
+  // Encapsulation: 0x00 0x00 = CDR big endian, 0x00 0x01 = CDR little endian, then 2 option bytes.
+  if (cdr.size() < 4 || cdr[0] != 0 || cdr[1] > 1) return std::nullopt;
+  CdrCursor c(cdr.subspan(4), cdr[1] == 1);
+  HeaderFields h;
+  std::int64_t* stamps[] = {&h.t_source_complete_ns, &h.t_driver_out_ns,   &h.t_tracker_in_ns,
+                            &h.t_tracker_out_ns,     &h.t_optimizer_in_ns, &h.t_optimizer_out_ns};
+  if (!c.read_string(h.pad_id, 16) || !c.read_string(h.frame_id, 32) || !c.read(h.stamp_ns) ||
+      !c.read(h.seq)) {
+    return std::nullopt;
+  }
+  for (std::int64_t* s : stamps) {
+    if (!c.read(*s)) return std::nullopt;
+  }
+  return h;
+}
+
+}  // namespace mmeloc::recorder

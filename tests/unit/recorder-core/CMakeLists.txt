@@ -1,0 +1,6 @@
+find_package(SQLite3 REQUIRED)
+mmeloc_add_unit_test(NAME test_recorder_core
+  SOURCES test_bag.cpp test_split_writer.cpp test_formats.cpp
+  LINK mmeloc::recorder_core SQLite::SQLite3
+  LABEL unit
+  TIMEOUT 120)
