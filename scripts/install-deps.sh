@@ -10,7 +10,9 @@ packages=(
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev libfftw3-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev
+  libsqlite3-dev sqlite3 nodejs
   nlohmann-json3-dev
+  docker-compose iproute2
 )
 
 missing=()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, then runs the pipeline on the built-in default
 # scenario (config/scenarios/indoor_default.yaml) over DDS in real time, each service its own
-# process, and ends with a summary of every topic seen (samples, rate, gaps, latency).
+# process under mmeloc-launch with the recorder recording, and ends with a summary of every topic
+# seen (samples, rate, gaps, latency) and of the recording.
 # Options: --duration S (scenario seconds, default 12; the drone is fully in view from ~4 s).
 # The drone_measurement and drone_location rows show how much of the time the drone was localised;
 # the job's status checks that every sensor and service topic flowed.
@@ -34,17 +35,25 @@ listen=$(awk -v d="$duration" 'BEGIN { print d + 6 }')
 summary_pid=$!
 pids+=("$summary_pid")
 
-# Consumers first, so that they see the sources' first samples.
-"$bin/services/tracker/node/mmeloc-tracker" & pids+=($!)
-if [ -x "$bin/services/optimizer/node/mmeloc-optimizer" ]; then
-  "$bin/services/optimizer/node/mmeloc-optimizer" & pids+=($!)
-fi
-sleep 1
-"$bin/tools/world-sim/mmeloc-world-sim" --duration "$duration" --wait-subscribers 1 & pids+=($!)
-"$bin/services/radar-driver/node/mmeloc-radar-driver" --duration "$duration" --wait-subscribers 2 & pids+=($!)
-"$bin/services/event-driver/node/mmeloc-event-driver" --duration "$duration" --wait-subscribers 2 & pids+=($!)
+# Every service its own process under mmeloc-launch (config/airport/default.yaml: consumers and
+# the recorder first; the sources publish $duration s of sensor time and finish); it keeps them up,
+# prefixes and keeps their logs, and stops the rest when the summary is done.
+mkdir -p "$bin/recordings"
+recording="$bin/recordings/main-$(date -u +%Y%m%dT%H%M%SZ).bag"
+"$bin/tools/launcher/mmeloc-launch" run config/airport/default.yaml --build-dir "$bin" \
+  --var duration="$duration" --var recording="$recording" --duration "$listen" \
+  --log-dir "$bin/log/main-job" &
+launch_pid=$!
+pids+=("$launch_pid")
 
 status=0
 wait "$summary_pid" || status=$?
-echo "main job: finished with status $status"
+launch_status=0
+wait "$launch_pid" || launch_status=$?
+if [ -f "$recording" ]; then
+  echo "main job: recording $recording"
+  "$bin/services/recorder/node/mmeloc-recorder" info "$recording" || status=1
+fi
+echo "main job: finished with status $status (launcher: $launch_status)"
+[ "$status" -ne 0 ] || status=$launch_status
 exit "$status"

@@ -7,15 +7,8 @@
 #include "mmeloc/dds/participant.hpp"
 #include "mmeloc/dds/shutdown_signal.hpp"
 #include "mmeloc/dds/topics.hpp"
-#include "mmeloc/msg/DroneLocationPubSubTypes.h"
-#include "mmeloc/msg/DroneMeasurementPubSubTypes.h"
-#include "mmeloc/msg/EventPacketPubSubTypes.h"
-#include "mmeloc/msg/GroundTruthPubSubTypes.h"
-#include "mmeloc/msg/ImuSamplePubSubTypes.h"
-#include "mmeloc/msg/ObjectTrackPubSubTypes.h"
-#include "mmeloc/msg/RadarScanPubSubTypes.h"
-#include "mmeloc/msg/ServiceHealthPubSubTypes.h"
 #include "mmeloc/stats/stats.hpp"
+#include "mmeloc/topic_tap/tap.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -120,23 +113,11 @@ int main(int argc, char** argv) {
     mdds::Participant participant({.qos_file = qos_file, .profile = profile, .domain_id = domain,
                                    .name = "topic-summary"});
     Summary summary;
-    // Sensor streams are best effort: a reliable reader would not match them.
-    const auto sensor = mdds::profiles::kRecorderSensorReader;
-    const auto reliable = mdds::profiles::kRecorderReader;
-    auto on = [&summary](std::string_view topic) {
-      return [&summary, t = std::string(topic)](const auto& sample, const mdds::SampleMeta&) {
-        summary.add(t, sample.header());
-      };
-    };
-    auto r1 = participant.make_reader<msg::EventPacketPubSubType>(mdds::topics::kEvents, sensor, partition, on(mdds::topics::kEvents));
-    auto r2 = participant.make_reader<msg::RadarScanPubSubType>(mdds::topics::kRadar, sensor, partition, on(mdds::topics::kRadar));
-    auto r3 = participant.make_reader<msg::ImuSamplePubSubType>(mdds::topics::kImu, sensor, partition, on(mdds::topics::kImu));
-    auto r4 = participant.make_reader<msg::DroneMeasurementPubSubType>(mdds::topics::kDroneMeasurement, reliable, partition, on(mdds::topics::kDroneMeasurement));
-    auto r5 = participant.make_reader<msg::ObjectTrackArrayPubSubType>(mdds::topics::kObjectTracks, reliable, partition, on(mdds::topics::kObjectTracks));
-    auto r6 = participant.make_reader<msg::DroneLocationPubSubType>(mdds::topics::kDroneLocation, reliable, partition, on(mdds::topics::kDroneLocation));
-    auto r7 = participant.make_reader<msg::GroundTruthPubSubType>(mdds::topics::kGroundTruth, reliable, partition, on(mdds::topics::kGroundTruth));
-    // Health is keyed per instance: its own reader profile holds one report per instance.
-    auto r8 = participant.make_reader<msg::ServiceHealthPubSubType>(mdds::topics::kHealth, mdds::profiles::kHealth, partition, on(mdds::topics::kHealth));
+    // Every mmE-Loc topic, each with the reader profile that matches its writers.
+    mmeloc::topic_tap::Tap tap(participant, partition, {},
+                               [&summary](const mmeloc::topic_tap::Sample& sample) {
+                                 summary.add(std::string(sample.topic), sample.header);
+                               });
 
     shutdown.wait_for(std::chrono::nanoseconds(static_cast<std::int64_t>(duration_s * 1e9)));
     const auto silent = summary.print({expect.begin(), expect.end()});

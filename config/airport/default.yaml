@@ -1,0 +1,36 @@
+# The main job (scripts/main.sh): pad A on the built-in default scenario, every service its own
+# process under mmeloc-launch. Consumers are listed first so that they see the sources' first
+# samples; the sources publish ${duration} s of sensor time and then finish (exit 0, not restarted).
+#   mmeloc-launch run config/airport/default.yaml --var duration=12 --var recording=x.bag --duration 18
+version: 1
+name: default
+domain_id: 0
+discovery:
+  mode: multicast
+statistics: false             # true: Fast DDS statistics topics for eProsima Fast DDS Monitor
+restart:
+  policy: on-failure          # always | on-failure | never
+  max_restarts: 3
+  backoff_initial_s: 0.5      # [s] doubled after each failure
+  backoff_max_s: 8.0          # [s]
+  stable_after_s: 30.0        # [s] a run this long forgives earlier failures
+  stop_timeout_s: 5.0         # [s] SIGTERM, then SIGKILL
+vars:
+  - {name: duration, value: "12"}   # [s] sensor time the sources publish
+  - {name: recording, value: "recordings/main-job.bag"}  # the recorder's bag (must not exist)
+pad_defaults:
+  pad_config: config/pads/pad_A.yaml
+  calibration: config/calibration/pad_default.yaml
+  services:
+    - {name: tracker}
+    - {name: optimizer}
+    - {name: world-sim, extra_args: ["--duration", "${duration}", "--wait-subscribers", "1"]}
+    - {name: radar-driver, extra_args: ["--duration", "${duration}", "--wait-subscribers", "2"]}
+    - {name: event-driver, extra_args: ["--duration", "${duration}", "--wait-subscribers", "2"]}
+pads:
+  - {id: A}
+airport_services:
+  # Records every topic of pad A for evaluation and replay (services/recorder/README.md).
+  - name: recorder
+    args: [record, --config, config/recorder/recorder.yaml, --pad-config, config/pads/pad_A.yaml,
+           --pads, A, -o, "${recording}"]

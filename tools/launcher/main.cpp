@@ -1,0 +1,131 @@
+// mmeloc-launch: runs an airport description (config/airport/*.yaml) natively, every service of
+// the chosen pads as its own process, kept up and stopped together; or writes the same airport
+// as a docker-compose file.
+//
+//   mmeloc-launch run config/airport/demo.yaml [--pads A,B] [--duration S] [--log-dir DIR]
+//   mmeloc-launch print config/airport/demo.yaml          # the commands, without running them
+//   mmeloc-launch compose config/airport/demo.yaml -o deploy/docker-compose.yml
+#include "mmeloc/app/main.hpp"
+#include "mmeloc/launcher/airport.hpp"
+#include "mmeloc/launcher/supervisor.hpp"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace fs = std::filesystem;
+namespace launcher = mmeloc::launcher;
+using mmeloc::app::ExitCode;
+
+namespace {
+
+// The build directory this program was built in (<build>/tools/launcher/mmeloc-launch).
+fs::path own_build_dir() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return "build";
+  return self.parent_path().parent_path().parent_path();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return mmeloc::app::run_main("mmeloc-launch", [&] {
+    CLI::App cli{"Run an mmE-Loc airport description natively, or generate its docker-compose file"};
+    cli.require_subcommand(1);
+    std::string description;
+    std::vector<std::string> pads;
+    bool no_airport = false;
+    std::string build_dir = own_build_dir().string();
+    std::string log_dir;
+    double duration_s = 0.0;
+    std::string output;
+    std::string config_dir = "../config";
+
+    std::vector<std::string> var_args;
+    auto add_common = [&](CLI::App* sub) {
+      sub->add_option("--var", var_args, "NAME=VALUE for ${NAME} in the description's arguments");
+      sub->add_option("description", description, "airport description YAML")
+          ->required()
+          ->check(CLI::ExistingFile);
+      sub->add_option("--pads", pads, "only these pads (default: every pad)")->delimiter(',');
+      sub->add_flag("--no-airport-services", no_airport, "leave out the airport-level services");
+    };
+    CLI::App* run = cli.add_subcommand("run", "start the services and keep them up");
+    add_common(run);
+    run->add_option("--build-dir", build_dir, "build tree with the service programs");
+    run->add_option("--log-dir", log_dir, "keep each service's log here (overrides log_dir)");
+    run->add_option("--duration", duration_s, "stop everything after S seconds (0 = until signalled)")
+        ->check(CLI::Range(0.0, 1e7));
+    CLI::App* print = cli.add_subcommand("print", "print the commands and environment, run nothing");
+    add_common(print);
+    print->add_option("--build-dir", build_dir, "build tree with the service programs");
+    CLI::App* compose = cli.add_subcommand("compose", "write the airport as docker-compose YAML");
+    add_common(compose);
+    compose->add_option("-o,--output", output, "file to write (default: standard output)");
+    compose->add_option("--config-dir", config_dir,
+                        "host path of config/ as the compose file sees it");
+    try {
+      cli.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return static_cast<ExitCode>(cli.exit(e) == 0 ? 0 : 2);
+    }
+
+    launcher::Vars vars;
+    for (const auto& v : var_args) {
+      const auto eq = v.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        std::fprintf(stderr, "mmeloc-launch: --var %s: expected NAME=VALUE\n", v.c_str());
+        return ExitCode::kConfigError;
+      }
+      vars[v.substr(0, eq)] = v.substr(eq + 1);
+    }
+    const launcher::Airport airport = launcher::load_airport(description, vars);
+    std::vector<launcher::ServiceSpec> services;
+    try {
+      services = airport.select(pads, !no_airport);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "mmeloc-launch: --pads: %s\n", e.what());
+      return ExitCode::kConfigError;
+    }
+
+    if (*compose) {
+      launcher::ComposeOptions options{.pads = pads, .with_airport = !no_airport,
+                                       .config_dir = config_dir, .description_path = description};
+      const std::string text = launcher::generate_compose(airport, options);
+      if (output.empty()) {
+        std::cout << text;
+      } else {
+        std::ofstream out(output);
+        out << text;
+        if (!out) {
+          std::fprintf(stderr, "mmeloc-launch: cannot write %s\n", output.c_str());
+          return ExitCode::kRuntimeError;
+        }
+      }
+      return ExitCode::kOk;
+    }
+    if (*print) {
+      for (const auto& [k, v] : airport.environment()) std::printf("export %s='%s'\n", k.c_str(), v.c_str());
+      for (const auto& s : services) {
+        std::printf("%s:", s.label().c_str());
+        for (const auto& [k, v] : s.env) std::printf(" %s=%s", k.c_str(), v.c_str());
+        std::printf(" %s", launcher::resolve_executable(s, build_dir).c_str());
+        for (const auto& a : s.args) std::printf(" %s", a.c_str());
+        std::printf("\n");
+      }
+      return ExitCode::kOk;
+    }
+    launcher::SupervisorOptions options;
+    options.build_dir = build_dir;
+    options.log_dir = log_dir.empty() ? airport.log_dir : log_dir;
+    options.duration_s = duration_s;
+    options.env = airport.environment();
+    return static_cast<ExitCode>(launcher::supervise(services, options));
+  });
+}
