@@ -159,12 +159,11 @@ class ReaderCore : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader* native() const { return reader_; }
 
   /// Takes one sample into `sample` (of the reader's type). False when none is waiting.
+  /// Not under the take mutex: a take-mode reader's listener drains nothing, and holding the mutex
+  /// here while Fast DDS takes its own reader lock inverts the order on_data_available() uses
+  /// (Fast DDS lock, then the mutex): a deadlock on a busy topic.
   bool take_one(void* sample, SampleMeta& meta) {
-    bool taken = false;
-    {
-      std::lock_guard<std::mutex> lock(take_mutex_);
-      taken = take_next(reader_, sample, meta);
-    }
+    const bool taken = take_next(reader_, sample, meta);
     if (taken) {
       state_.notify();  // wakes wait_for_received() in other threads
     }
@@ -203,7 +202,7 @@ class ReaderCore : public eprosima::fastdds::dds::DataReaderListener {
   std::shared_ptr<ParticipantCore> participant_;
   std::string topic_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
-  std::mutex take_mutex_;  // serialises drain(), take_one() and detach()
+  std::mutex take_mutex_;  // serialises drain() and detach()
   bool detached_ = false;  // guarded by take_mutex_
   EndpointState state_;
   std::atomic<std::uint64_t> lost_{0};
