@@ -1,5 +1,5 @@
 # Shared code, once: configuration, geometry and calibration, statistics, DDS helpers, the scenario
-# world model every simulated sensor draws from, evaluation metrics.
+# world model every simulated sensor draws from, evaluation metrics, serial lines.
 add_subdirectory(config)
 add_subdirectory(app)
 add_subdirectory(geometry)
@@ -7,3 +7,4 @@ add_subdirectory(stats)
 add_subdirectory(dds)
 add_subdirectory(scenario)
 add_subdirectory(evaluation)
+add_subdirectory(io)

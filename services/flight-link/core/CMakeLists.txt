@@ -7,7 +7,8 @@ mmeloc_add_library(NAME flight_link_core
     src/frames.cpp
     src/params.cpp
     src/link.cpp
-  PUBLIC_LINK Eigen3::Eigen mmeloc::config)
+  PUBLIC_LINK Eigen3::Eigen mmeloc::config
+  PRIVATE_LINK mmeloc::io)
 
 # The simulated flight controller on the scenario world model (used by the sim-FC program and
 # the tests).

@@ -6,7 +6,6 @@
 #include <poll.h>
 #include <sys/eventfd.h>
 #include <sys/socket.h>
-#include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -14,6 +13,7 @@
 #include <system_error>
 
 #include "mmeloc/flight_link/params.hpp"
+#include "mmeloc/io/serial.hpp"
 
 namespace mmeloc::flight_link {
 
@@ -96,62 +96,11 @@ class UdpTransport final : public ByteLink {
   bool fixed_peer_ = false;
 };
 
-speed_t termios_speed(int baud) {
-  switch (baud) {
-    case 9600:
-      return B9600;
-    case 19200:
-      return B19200;
-    case 38400:
-      return B38400;
-    case 57600:
-      return B57600;
-    case 115200:
-      return B115200;
-    case 230400:
-      return B230400;
-    case 460800:
-      return B460800;
-    case 500000:
-      return B500000;
-    case 576000:
-      return B576000;
-    case 921600:
-      return B921600;
-    case 1000000:
-      return B1000000;
-    case 1500000:
-      return B1500000;
-    case 2000000:
-      return B2000000;
-    case 3000000:
-      return B3000000;
-    case 4000000:
-      return B4000000;
-    default:
-      throw std::system_error(EINVAL, std::generic_category(),
-                              "serial.baud " + std::to_string(baud));
-  }
-}
-
 class SerialTransport final : public ByteLink {
  public:
   explicit SerialTransport(const SerialParams& p) {
     desc_ = "serial " + p.device + " " + std::to_string(p.baud) + " baud 8N1";
-    fd_ = ::open(p.device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-    if (fd_ < 0) throw_errno("open " + p.device);
-    termios tio{};
-    if (::tcgetattr(fd_, &tio) != 0) throw_errno("tcgetattr " + p.device);
-    ::cfmakeraw(&tio);
-    tio.c_cflag |= CLOCAL | CREAD;
-    tio.c_cflag &= ~static_cast<tcflag_t>(CSTOPB | CRTSCTS | PARENB);
-    tio.c_cc[VMIN] = 0;
-    tio.c_cc[VTIME] = 0;
-    const speed_t speed = termios_speed(p.baud);
-    ::cfsetispeed(&tio, speed);
-    ::cfsetospeed(&tio, speed);
-    if (::tcsetattr(fd_, TCSANOW, &tio) != 0) throw_errno("tcsetattr " + p.device);
-    ::tcflush(fd_, TCIOFLUSH);
+    fd_ = io::open_raw_serial(p.device, p.baud, /*nonblocking=*/true);
   }
 
   std::size_t read(std::span<std::uint8_t> buf, std::chrono::milliseconds timeout,

@@ -14,7 +14,7 @@ mmeloc_add_library(NAME radar_core
     src/fmcw_processor.cpp
     src/processing_params.cpp
   PUBLIC_LINK mmeloc::geometry Eigen3::Eigen
-  PRIVATE_LINK mmeloc::config PkgConfig::FFTW3F)
+  PRIVATE_LINK mmeloc::config mmeloc::io PkgConfig::FFTW3F)
 
 # Sources the standalone byte parsers need (standard library only): the fuzz targets compile
 # these directly with clang.

@@ -10,7 +10,7 @@ mmeloc_add_library(NAME radar_sim
     ${CMAKE_CURRENT_LIST_DIR}/src/sim_truth.cpp
     ${CMAKE_CURRENT_LIST_DIR}/src/sim_source.cpp
   PUBLIC_LINK mmeloc::radar_core mmeloc::scenario mmeloc::geometry Eigen3::Eigen
-  PRIVATE_LINK mmeloc::config)
+  PRIVATE_LINK mmeloc::config mmeloc::io)
 # The synthesis kernel is a few multiply-adds per sample and scatterer: let the compiler fuse
 # them (the ISO default forbids contraction) for the wide versions the kernel is cloned into.
 set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/src/sim_synth.cpp

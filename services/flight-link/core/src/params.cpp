@@ -1,5 +1,7 @@
 #include "mmeloc/flight_link/params.hpp"
 
+#include "mmeloc/io/serial.hpp"
+
 #include <string>
 
 #include "mmeloc/config/reader.hpp"
@@ -28,13 +30,10 @@ Params parse_params(const config::Reader& r) {
   }
   const auto serial = link.section("serial");
   p.serial.device = serial.required<std::string>("device");
-  p.serial.baud = serial.required<int>("baud", {9600, 4000000}, "baud");
-  static constexpr int kBauds[] = {9600,    19200,   38400,   57600,   115200,
-                                   230400,  460800,  500000,  576000,  921600,
-                                   1000000, 1500000, 2000000, 3000000, 4000000};
-  bool known_baud = false;
-  for (const int b : kBauds) known_baud = known_baud || b == p.serial.baud;
-  if (!known_baud) serial.fail("baud", "not a termios line rate (e.g. 57600, 115200, 921600)");
+  p.serial.baud = serial.required<int>("baud", {1200, 3000000}, "baud");
+  if (!io::is_supported_baud(p.serial.baud)) {
+    serial.fail("baud", "not a termios line rate (e.g. 57600, 115200, 921600)");
+  }
 
   const auto mav = r.section("mavlink");
   p.own_system_id = id_key(mav, "own_system_id", 1);

@@ -1,5 +1,7 @@
 #include "mmeloc/radar_driver/driver_config.hpp"
 
+#include "mmeloc/io/serial.hpp"
+
 #include "mmeloc/config/reader.hpp"
 
 namespace mmeloc::radar_driver {
@@ -46,8 +48,10 @@ RadarDriverConfig parse_radar_driver_config(const config::Reader& r) {
   const Reader u = r.section("uart");
   c.uart.cli_device = required_path(u, "cli_device");
   c.uart.cli_baud = u.required<int>("cli_baud", kBaud, "baud");
+  if (!io::is_supported_baud(c.uart.cli_baud)) u.fail("cli_baud", "not a termios line rate (e.g. 115200)");
   c.uart.data_device = required_path(u, "data_device");
   c.uart.data_baud = u.required<int>("data_baud", kBaud, "baud");
+  if (!io::is_supported_baud(c.uart.data_baud)) u.fail("data_baud", "not a termios line rate (e.g. 921600)");
   c.uart.send_cfg = u.required<bool>("send_cfg");
   c.uart.cli_reply_timeout_s = u.required<double>("cli_reply_timeout_s", {0.01, 60.0}, "s");
 

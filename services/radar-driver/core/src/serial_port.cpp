@@ -1,8 +1,10 @@
 #include "mmeloc/radar_driver/serial_port.hpp"
 
+#include "mmeloc/io/serial.hpp"
+
 #include <fcntl.h>
 #include <poll.h>
-#include <termios.h>
+#include <termios.h>  // tcflush
 #include <unistd.h>
 
 #include <cerrno>
@@ -15,37 +17,6 @@ namespace mmeloc::radar_driver {
 namespace {
 
 constexpr std::size_t kMaxLine = 4096;  // [byte] longest line returned in one piece
-
-speed_t to_speed(int baud) {
-  switch (baud) {
-    case 9600:
-      return B9600;
-    case 19200:
-      return B19200;
-    case 38400:
-      return B38400;
-    case 57600:
-      return B57600;
-    case 115200:
-      return B115200;
-    case 230400:
-      return B230400;
-    case 460800:
-      return B460800;
-    case 921600:
-      return B921600;
-    case 1000000:
-      return B1000000;
-    case 1500000:
-      return B1500000;
-    case 2000000:
-      return B2000000;
-    case 3000000:
-      return B3000000;
-    default:
-      throw std::invalid_argument("unsupported baud rate " + std::to_string(baud));
-  }
-}
 
 [[noreturn]] void fail(const std::string& what, const std::string& device) {
   throw std::system_error(errno, std::generic_category(), what + " " + device);
@@ -65,31 +36,8 @@ bool wait_readable(int fd, std::chrono::milliseconds timeout, const std::string&
 
 }  // namespace
 
-SerialPort::SerialPort(const std::string& device, int baud) : device_(device) {
-  const speed_t speed = to_speed(baud);
-  fd_ = ::open(device.c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC);
-  if (fd_ < 0) fail("cannot open", device);
-  termios tio{};
-  if (::tcgetattr(fd_, &tio) != 0) {
-    const int e = errno;
-    close_fd();
-    errno = e;
-    fail("tcgetattr", device);
-  }
-  ::cfmakeraw(&tio);  // no echo, no line editing, no CR/LF translation, 8 data bits
-  tio.c_cflag |= CLOCAL | CREAD;
-  tio.c_cflag &= ~static_cast<tcflag_t>(CSTOPB | PARENB | CRTSCTS);
-  tio.c_iflag &= ~static_cast<tcflag_t>(IXON | IXOFF | IXANY);
-  tio.c_cc[VMIN] = 0;  // read() returns what is there; waiting is done by poll()
-  tio.c_cc[VTIME] = 0;
-  if (::cfsetispeed(&tio, speed) != 0 || ::cfsetospeed(&tio, speed) != 0 ||
-      ::tcsetattr(fd_, TCSANOW, &tio) != 0) {
-    const int e = errno;
-    close_fd();
-    errno = e;
-    fail("cannot configure", device);
-  }
-}
+SerialPort::SerialPort(const std::string& device, int baud)
+    : device_(device), fd_(io::open_raw_serial(device, baud)) {}
 
 SerialPort::~SerialPort() { close_fd(); }
 
