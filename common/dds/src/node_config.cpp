@@ -14,6 +14,7 @@ ParticipantConfig NodeDdsConfig::participant(const std::string& service) const {
   p.profile = participant_profile;
   p.domain_id = domain_id;
   p.name = pad_id + "/" + service;
+  if (!security_dir.empty()) p.security = SecurityFiles::in_directory(security_dir, pad_id, service);
   return p;
 }
 
@@ -33,6 +34,7 @@ NodeDdsConfig parse_node_dds_config(const config::Reader& root) {
   std::vector<std::string> allowed(profiles::kParticipantProfiles.begin(),
                                    profiles::kParticipantProfiles.end());
   c.participant_profile = r.choice("participant_profile", allowed, std::string(profiles::kParticipant));
+  c.security_dir = r.optional<std::string>("security_dir", "");
   return c;
 }
 

@@ -12,6 +12,8 @@
 #include <mmeloc/dds/participant.hpp>
 #include <system_error>
 
+#include <unistd.h>  // access()
+
 namespace mmeloc::dds {
 
 namespace fdds = eprosima::fastdds::dds;
@@ -52,6 +54,47 @@ std::chrono::nanoseconds clamp_timeout(std::chrono::nanoseconds timeout) {
 
 }  // namespace
 
+namespace {
+
+// The builtin plugins' property names (Fast DDS security documentation, 2.9).
+void add_security_properties(const SecurityFiles& f, fdds::DomainParticipantQos& qos) {
+  auto uri = [](const std::filesystem::path& p, const char* role) {
+    std::error_code ec;
+    const auto abs = std::filesystem::absolute(p, ec);
+    if (ec || !std::filesystem::is_regular_file(abs, ec) || ::access(abs.c_str(), R_OK) != 0) {
+      throw DdsError(std::string("DDS security: ") + role + " '" + p.string() +
+                     "' is missing or unreadable (create the airport's certificates with "
+                     "deploy/security/make-certs.sh)");
+    }
+    return "file://" + abs.string();  // Fast DDS wants file:// + path (file:///tmp/... absolute)
+  };
+  auto& props = qos.properties().properties();
+  auto add = [&props](std::string name, std::string value) {
+    props.emplace_back(std::move(name), std::move(value));
+  };
+  add("dds.sec.auth.plugin", "builtin.PKI-DH");
+  add("dds.sec.auth.builtin.PKI-DH.identity_ca", uri(f.identity_ca, "identity CA"));
+  add("dds.sec.auth.builtin.PKI-DH.identity_certificate",
+      uri(f.identity_certificate, "identity certificate"));
+  add("dds.sec.auth.builtin.PKI-DH.private_key", uri(f.private_key, "private key"));
+  add("dds.sec.access.plugin", "builtin.Access-Permissions");
+  add("dds.sec.access.builtin.Access-Permissions.permissions_ca",
+      uri(f.permissions_ca, "permissions CA"));
+  add("dds.sec.access.builtin.Access-Permissions.governance", uri(f.governance, "governance"));
+  add("dds.sec.access.builtin.Access-Permissions.permissions", uri(f.permissions, "permissions"));
+  add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
+}  // namespace
+
+SecurityFiles SecurityFiles::in_directory(const std::filesystem::path& dir, const std::string& pad,
+                                          const std::string& service) {
+  const std::string who = pad + "_" + service;
+  return {dir / "identity_ca.pem",        dir / ("identity_" + who + ".pem"),
+          dir / ("identity_" + who + ".key"), dir / "permissions_ca.pem",
+          dir / "governance.p7s",         dir / ("permissions_" + who + ".p7s")};
+}
+
 namespace detail {
 
 /// The DDS participant and the entities shared by all writers and readers of a process.
@@ -75,6 +118,7 @@ class ParticipantCore {
     if (!config.name.empty()) {
       qos.name(config.name);  // identity, not QoS: shown by discovery tools and the monitor
     }
+    if (config.security) add_security_properties(*config.security, qos);
     participant_ =
         factory->create_participant(static_cast<fdds::DomainId_t>(config.domain_id), qos);
     if (participant_ == nullptr) {

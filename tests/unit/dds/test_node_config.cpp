@@ -45,3 +45,21 @@ TEST(NodeDdsConfig, GivenDomainOutOfRangeThenConfigError) {
   Document doc = Document::load_string("dds:\n  domain_id: 300\n  pad_id: A\n", "n.yaml");
   EXPECT_THROW(parse_node_dds_config(doc.root()), ConfigError);
 }
+
+TEST(NodeDdsConfig, GivenSecurityDirThenEachServiceGetsItsOwnIdentityAndPermissions) {
+  Document doc = Document::load_string(
+      "dds:\n  domain_id: 0\n  pad_id: B\n  security_dir: /etc/mmeloc/certs\n", "n.yaml");
+  const auto c = parse_node_dds_config(doc.root());
+  EXPECT_NO_THROW(doc.finish());
+  const auto p = c.participant("tracker");
+  ASSERT_TRUE(p.security.has_value());
+  EXPECT_EQ(p.security->identity_certificate.string(), "/etc/mmeloc/certs/identity_B_tracker.pem");
+  EXPECT_EQ(p.security->private_key.string(), "/etc/mmeloc/certs/identity_B_tracker.key");
+  EXPECT_EQ(p.security->permissions.string(), "/etc/mmeloc/certs/permissions_B_tracker.p7s");
+  EXPECT_EQ(p.security->governance.string(), "/etc/mmeloc/certs/governance.p7s");
+  EXPECT_EQ(p.security->identity_ca.string(), "/etc/mmeloc/certs/identity_ca.pem");
+  EXPECT_EQ(p.security->permissions_ca.string(), "/etc/mmeloc/certs/permissions_ca.pem");
+  // Without the key: no security.
+  Document plain = Document::load_string("dds:\n  domain_id: 0\n  pad_id: B\n", "n.yaml");
+  EXPECT_FALSE(parse_node_dds_config(plain.root()).participant("tracker").security.has_value());
+}

@@ -7,6 +7,7 @@
 //     pad_id: A                        # the pad this instance serves (partition pad.A)
 //     qos_file: config/qos/mmeloc_qos.xml
 //     participant_profile: mmeloc_participant
+//     security_dir: /etc/mmeloc/certs  # optional: DDS Security with the files make-certs.sh wrote
 
 #include <mmeloc/dds/participant.hpp>
 
@@ -23,8 +24,12 @@ struct NodeDdsConfig {
   std::string pad_id;                 ///< validated like pad_partition()
   std::string qos_file;               ///< relative paths are taken from the working directory
   std::string participant_profile{profiles::kParticipant};
+  /// Empty: no DDS Security. Otherwise the folder of deploy/security/make-certs.sh's files; each
+  /// service then uses identity_<pad>_<service>.* and permissions_<pad>_<service>.p7s.
+  std::string security_dir;
 
-  /// Participant settings for a node called `service` ("<pad>/<service>" in discovery).
+  /// Participant settings for a node called `service` ("<pad>/<service>" in discovery), secured
+  /// with the instance's files when security_dir is set.
   ParticipantConfig participant(const std::string& service) const;
   std::string partition() const;
 };

@@ -32,6 +32,7 @@
 #include <mmeloc/dds/profiles.hpp>
 #include <mutex>
 #include <stdexcept>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -47,11 +48,29 @@ class DdsError : public std::runtime_error {
 /// The shipped QoS file, config/qos/mmeloc_qos.xml in the source tree.
 std::filesystem::path shipped_qos_file();
 
+/// DDS Security (Fast DDS builtin plugins PKI-DH, Access-Permissions, AES-GCM-GMAC): the files of
+/// one participant's identity and rights, as deploy/security/make-certs.sh writes them.
+struct SecurityFiles {
+  std::filesystem::path identity_ca;           ///< identity CA certificate (PEM)
+  std::filesystem::path identity_certificate;  ///< this participant's certificate (PEM)
+  std::filesystem::path private_key;           ///< its private key (PEM)
+  std::filesystem::path permissions_ca;        ///< permissions CA certificate (PEM)
+  std::filesystem::path governance;            ///< signed governance (S/MIME .p7s)
+  std::filesystem::path permissions;           ///< signed permissions of this participant (.p7s)
+
+  /// The files of instance `<pad>/<service>` in `dir` (make-certs.sh's names).
+  static SecurityFiles in_directory(const std::filesystem::path& dir, const std::string& pad,
+                                    const std::string& service);
+};
+
 struct ParticipantConfig {
   std::filesystem::path qos_file = shipped_qos_file();  ///< Fast DDS XML profiles file
   std::string profile{profiles::kParticipant};          ///< a profiles::kParticipant* name
   int domain_id = 0;                                    ///< DDS domain, 0..232
   std::string name;  ///< participant name seen in discovery (e.g. "A/tracker"); empty = profile's
+  /// Set: the participant authenticates, is access-controlled and encrypts as the governance
+  /// says; a missing or unreadable file is an error naming it (the node refuses to start).
+  std::optional<SecurityFiles> security;
 };
 
 /// Delivery details of one received sample.

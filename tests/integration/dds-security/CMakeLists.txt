@@ -1,0 +1,7 @@
+# DDS Security with the certificates deploy/security/make-certs.sh writes: who may speak, and who
+# may not (issue 10).
+mmeloc_add_unit_test(NAME mmeloc_dds_security_tests
+  SOURCES test_dds_security.cpp
+  LINK mmeloc::dds
+  LABEL integration
+  TIMEOUT 120)

@@ -1,0 +1,205 @@
+// GIVEN the airport's certificates made by deploy/security/make-certs.sh (pads A and B)
+// WHEN participants are created with or without them, or with altered permissions
+// THEN the pad A radar-driver and tracker exchange radar scans; a participant with no certificate
+//      reaches no secure reader; the radar-driver may not publish locations nor pad B's radar;
+//      a tampered permissions file and one signed with the participant's own identity key are
+//      refused; missing files are named.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <mmeloc/dds/participant.hpp>
+#include <mmeloc/dds/partition.hpp>
+#include <mmeloc/dds/profiles.hpp>
+#include <mmeloc/dds/topics.hpp>
+#include <sstream>
+#include <thread>
+
+#include "mmeloc/msg/DroneLocationPubSubTypes.h"
+#include "mmeloc/msg/RadarScanPubSubTypes.h"
+
+namespace mmeloc::dds {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+fs::path g_certs;  // made once for the suite
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class DdsSecurity : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    g_certs = fs::temp_directory_path() / ("mmeloc-certs-" + std::to_string(getpid()));
+    const std::string cmd = "bash deploy/security/make-certs.sh --out " + g_certs.string() +
+                            " --pads 'A B' > /dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  }
+  static void TearDownTestSuite() { fs::remove_all(g_certs); }
+
+  void SetUp() override { domain_ = static_cast<int>(getpid() % 150) + 60; }
+
+  ParticipantConfig config(const std::string& pad, const std::string& service,
+                           bool secure = true) const {
+    ParticipantConfig c{.qos_file = shipped_qos_file(),
+                        .profile = std::string(profiles::kParticipantLocal),
+                        .domain_id = domain_,
+                        .name = pad + "/" + service};
+    if (secure) c.security = SecurityFiles::in_directory(g_certs, pad, service);
+    return c;
+  }
+
+  static msg::RadarScan scan(std::uint64_t seq) {
+    msg::RadarScan s;
+    s.header().seq(seq);
+    s.header().pad_id("A");
+    return s;
+  }
+
+  int domain_ = 0;
+};
+
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_F(DdsSecurity, GivenValidIdentitiesThenRadarScansCross) {
+  Participant radar(config("A", "radar-driver"));
+  Participant tracker(config("A", "tracker"));
+  std::atomic<int> received{0};
+  auto reader = tracker.make_reader<msg::RadarScanPubSubType>(
+      topics::kRadar, profiles::kSensorStream, pad_partition("A"),
+      [&](const msg::RadarScan&, const SampleMeta&) { ++received; });
+  auto writer = radar.make_writer<msg::RadarScanPubSubType>(topics::kRadar, profiles::kSensorStream,
+                                                            pad_partition("A"));
+  ASSERT_TRUE(writer.wait_for_matched(1, 20s)) << "secure writer and reader never matched";
+  std::this_thread::sleep_for(500ms);  // the reader's side of the match
+  for (std::uint64_t k = 0; k < 50 && received.load() < 5; ++k) {
+    writer.publish(scan(k));
+    std::this_thread::sleep_for(20ms);
+  }
+  EXPECT_GE(received.load(), 5);
+}
+
+TEST_F(DdsSecurity, GivenNoCertificateThenNoSecureReaderMatchesIt) {
+  Participant tracker(config("A", "tracker"));
+  std::atomic<int> received{0};
+  auto reader = tracker.make_reader<msg::RadarScanPubSubType>(
+      topics::kRadar, profiles::kSensorStream, pad_partition("A"),
+      [&](const msg::RadarScan&, const SampleMeta&) { ++received; });
+  Participant intruder(config("A", "intruder", /*secure=*/false));
+  auto writer = intruder.make_writer<msg::RadarScanPubSubType>(
+      topics::kRadar, profiles::kSensorStream, pad_partition("A"));
+  auto locations = intruder.make_writer<msg::DroneLocationPubSubType>(
+      topics::kDroneLocation, profiles::kEstimate, pad_partition("A"));
+  EXPECT_FALSE(writer.wait_for_matched(1, 3s));
+  for (std::uint64_t k = 0; k < 20; ++k) {
+    writer.publish(scan(k));
+    locations.publish(msg::DroneLocation{});
+    std::this_thread::sleep_for(10ms);
+  }
+  EXPECT_EQ(received.load(), 0);
+  EXPECT_EQ(reader.counters().matched, 0);
+  EXPECT_EQ(locations.counters().matched, 0);
+}
+
+TEST_F(DdsSecurity, GivenRadarDriverIdentityThenOnlyItsOwnTopicInItsOwnPad) {
+  Participant radar(config("A", "radar-driver"));
+  // Its own topic in its own pad: allowed.
+  EXPECT_EQ(error_of([&] {
+              auto w = radar.make_writer<msg::RadarScanPubSubType>(
+                  topics::kRadar, profiles::kSensorStream, pad_partition("A"));
+            }),
+            "");
+  // The location topic: refused by its permissions.
+  EXPECT_NE(error_of([&] {
+              auto w = radar.make_writer<msg::DroneLocationPubSubType>(
+                  topics::kDroneLocation, profiles::kEstimate, pad_partition("A"));
+            }),
+            "");
+  // Pad B's radar topic: refused (its grant is for partition pad.A).
+  EXPECT_NE(error_of([&] {
+              auto w = radar.make_writer<msg::RadarScanPubSubType>(
+                  topics::kRadar, profiles::kSensorStream, pad_partition("B"));
+            }),
+            "");
+}
+
+TEST_F(DdsSecurity, GivenTamperedPermissionsThenParticipantRefused) {
+  const fs::path dir = g_certs / "tampered";
+  fs::create_directories(dir);
+  for (const auto& f : fs::directory_iterator(g_certs)) {
+    if (f.is_regular_file()) fs::copy_file(f.path(), dir / f.path().filename());
+  }
+  ParticipantConfig c = config("A", "radar-driver");
+  c.security = SecurityFiles::in_directory(dir, "A", "radar-driver");
+  EXPECT_EQ(error_of([&] { Participant p(c); }), "");  // control: the copy as made works
+  // Grant the radar-driver drone_location in the signed text: the signature no longer verifies.
+  std::string p7s = read_file(dir / "permissions_A_radar-driver.p7s");
+  const auto at = p7s.find("<topic>mmeloc/radar</topic>");
+  ASSERT_NE(at, std::string::npos);
+  p7s.replace(at, std::string("<topic>mmeloc/radar</topic>").size(),
+              "<topic>mmeloc/drone_location</topic>");
+  std::ofstream(dir / "permissions_A_radar-driver.p7s", std::ios::binary) << p7s;
+  EXPECT_NE(error_of([&] { Participant p(c); }), "");
+}
+
+TEST_F(DdsSecurity, GivenPermissionsSignedWithOwnIdentityKeyThenRefused) {
+  const fs::path dir = g_certs / "self-signed";
+  fs::create_directories(dir);
+  for (const auto& f : fs::directory_iterator(g_certs)) {
+    if (f.is_regular_file()) fs::copy_file(f.path(), dir / f.path().filename());
+  }
+  ParticipantConfig c = config("A", "radar-driver");
+  c.security = SecurityFiles::in_directory(dir, "A", "radar-driver");
+  EXPECT_EQ(error_of([&] { Participant p(c); }), "");  // control: the copy as made works
+  // The radar-driver grants itself drone_location and signs it with its own identity key.
+  const std::string xml = (dir / "permissions_A_radar-driver.xml").string();
+  const std::string cmd =
+      "sed -i 's|<topic>mmeloc/radar</topic>|<topic>mmeloc/drone_location</topic>|' " + xml +
+      " && openssl smime -sign -in " + xml + " -text -out " +
+      (dir / "permissions_A_radar-driver.p7s").string() + " -signer " +
+      (dir / "identity_A_radar-driver.pem").string() + " -inkey " +
+      (dir / "identity_A_radar-driver.key").string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  // Either the participant is refused, or (if it starts) it gets no location writer.
+  bool refused = false;
+  try {
+    Participant p(c);
+    refused = !error_of([&] {
+                 auto w = p.make_writer<msg::DroneLocationPubSubType>(
+                     topics::kDroneLocation, profiles::kEstimate, pad_partition("A"));
+               }).empty();
+  } catch (const std::exception&) {
+    refused = true;
+  }
+  EXPECT_TRUE(refused);
+}
+
+TEST_F(DdsSecurity, GivenMissingCertificateThenErrorNamesIt) {
+  ParticipantConfig c = config("A", "radar-driver");
+  c.security->private_key = g_certs / "no-such.key";
+  const std::string e = error_of([&] { Participant p(c); });
+  EXPECT_NE(e.find("private key"), std::string::npos) << e;
+  EXPECT_NE(e.find("no-such.key"), std::string::npos) << e;
+  EXPECT_NE(e.find("make-certs.sh"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace mmeloc::dds
