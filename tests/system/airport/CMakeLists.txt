@@ -1,5 +1,5 @@
 # A two-pad airport under mmeloc-launch with the real services, watched by mmeloc-topic, once with
-# multicast discovery (Fast DDS statistics on) and once through a Fast DDS Discovery Server.
+# multicast discovery and once through a Fast DDS Discovery Server.
 # Loopback and shared memory only; judged by exit codes.
 foreach(mode multicast discovery-server)
   add_test(NAME system.airport_two_pads_${mode}

@@ -43,7 +43,12 @@ if [ "$mode" = discovery-server ]; then
   export ROS_DISCOVERY_SERVER=127.0.0.1:$port   # mmeloc-topic is a client too
 else
   discovery="{mode: multicast}"
-  statistics=true
+  # Fast DDS statistics stay off here: with them on, Debian's Fast DDS 2.9.1 can deadlock while a
+  # participant is deleted (the main thread's statistics write on an EDP packet against the
+  # matched_reader_remove of discovery threads, seen with gdb in about 1 run in 4), so the clean
+  # stop this test asserts would be a coin toss. `statistics: true` still sets FASTDDS_STATISTICS
+  # (LauncherAirport tests); deploy/README.md says what to expect.
+  statistics=false
 fi
 cat > "$tmp/airport.yaml" <<YAML
 version: 1
@@ -97,10 +102,6 @@ grep -q '^mmeloc/health .* A,B ' "$tmp/list" || { cat "$tmp/list"; fail "list: n
 grep -q '^mmeloc/drone_location ' "$tmp/list" || { cat "$tmp/list"; fail "list: no drone_location"; }
 if [ "$mode" = discovery-server ]; then
   grep -qF 'airport/discovery-server: start #1' "$tmp/launch.out" || fail "no discovery server"
-else
-  # statistics: true in the description: the services' participants publish Fast DDS statistics.
-  grep -q '^_fastdds_statistics_' "$tmp/list" ||
-    { cat "$tmp/list"; fail "statistics on, but no Fast DDS statistics topic discovered"; }
 fi
 
 kill -TERM "$launch_pid"

@@ -95,8 +95,10 @@ in_r status --once --wait 40 "${mon[@]}" --require A/tracker,A/optimizer,B/track
   > "$tmp/status1" || { cat "$tmp/status1"; fail "airport does not see both pads' services"; }
 
 # ---- 2. pad B's sensor stream reaches pad A's namespace, pad A's partition gets none of it -----
-in_a echo mmeloc/imu --pad '*' -n 400 --duration 20 "${mon[@]}" > "$tmp/imu_all" ||
-  fail "no IMU at all in pad A's namespace"
+# Pad B's samples asked for by name: with '*' and a sample count, pad A's local samples could fill
+# the count before pad B is discovered across the link (a race seen in CI).
+in_a echo mmeloc/imu --pad B -n 50 --duration 20 "${mon[@]}" > "$tmp/imu_all" ||
+  fail "no IMU of pad B in pad A's namespace"
 grep -q ' pad=B ' "$tmp/imu_all" || fail "pad B's IMU does not reach pad A's namespace (test is void)"
 in_a echo mmeloc/imu --pad A -n 400 --duration 10 "${mon[@]}" > "$tmp/imu_a" ||
   fail "pad A's partition gets no IMU"
