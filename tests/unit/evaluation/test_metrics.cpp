@@ -76,7 +76,7 @@ TEST(Align, GivenTruthNotIncreasingThenInvalidArgument) {
 // reverse order the result is the same (alignment is by stamp, not by order).
 TEST(Align, GivenShiftedAndResampledCopyThenErrorIsSpeedTimesShift) {
   const Eigen::Vector3d v{0.3, -0.4, 1.2};  // |v| = 1.3 m/s
-  auto line = [&](double t_s) { return Eigen::Vector3d(1, 2, 3) + v * t_s; };
+  auto line = [&](double t_s) -> Eigen::Vector3d { return Eigen::Vector3d(1, 2, 3) + v * t_s; };
   Trajectory truth, est;
   for (int k = 0; k <= 400; ++k) truth.push_back({k * 5 * kMs, line(k * 0.005)});
   for (int k = 0; k < 300; ++k) {
