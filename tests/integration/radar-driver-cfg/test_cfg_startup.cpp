@@ -17,58 +17,21 @@
 #include <thread>
 #include <vector>
 
+#include "mmeloc/test_support/fake_radar_cli.hpp"
+
 extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
+using mmeloc::test_support::FakeRadarCli;
+using mmeloc::test_support::Pty;
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-// The master side of a pseudo-terminal; its slave is the "sensor's CLI port" the driver opens.
-struct Pty {
-  int master = -1;
-  std::string slave;
-  Pty() {
-    master = posix_openpt(O_RDWR | O_NOCTTY);
-    if (master < 0 || grantpt(master) != 0 || unlockpt(master) != 0) return;
-    slave = ptsname(master);
-  }
-  ~Pty() {
-    if (master >= 0) close(master);
-  }
-  // One line (without "\n"), or what arrived before `timeout_ms` of silence.
-  std::string read_line(int timeout_ms) {
-    std::string s;
-    char c = 0;
-    pollfd p{master, POLLIN, 0};
-    while (poll(&p, 1, timeout_ms) > 0 && ::read(master, &c, 1) == 1) {
-      if (c == '\n') return s;
-      s += c;
-    }
-    return s;
-  }
-  void write(const std::string& s) {
-    if (::write(master, s.data(), s.size()) != static_cast<ssize_t>(s.size())) ADD_FAILURE();
-  }
-};
-
-// The sensor's CLI: echo, then "Error -1" for the command named `refuse`, "Done" otherwise, and
-// the prompt; it stops after sensorStart, a refusal or 5 s of silence.
-void play_cli(Pty& pty, const std::string& refuse, std::vector<std::string>& received) {
-  for (;;) {
-    const std::string cmd = pty.read_line(5000);
-    if (cmd.empty()) return;
-    received.push_back(cmd);
-    const std::string name = cmd.substr(0, cmd.find(' '));
-    pty.write(cmd + "\r\n" + (name == refuse ? "Error -1" : "Done") + "\r\nmmwDemo:/>");
-    if (name == refuse || name == "sensorStart") return;
-  }
 }
 
 struct DriverRun {
@@ -147,13 +110,12 @@ TEST(RadarDriverCfgStartup, GivenASensorAnsweringDoneThenStartUpSucceeds) {
   if (pty.slave.empty()) GTEST_SKIP() << "no pseudo-terminal available";
   const fs::path dir = temp_dir("done");
   const fs::path cfg = uart_config(dir, pty.slave);
-  std::vector<std::string> received;
-  std::thread sensor([&] { play_cli(pty, "", received); });
+  FakeRadarCli sensor(pty, {}, 5000);
   // WHEN the driver starts (on a private DDS domain)
   const DriverRun r = run_driver({"--config", cfg.string(), "--domain",
                             std::to_string(150 + getpid() % 80)},
                            dir);
-  sensor.join();
+  const std::vector<std::string>& received = sensor.received();
   // THEN the sensor got every command line of the .cfg, sensorStart last, and the driver ran
   // through (no frames on the empty data port) with exit 0
   EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
@@ -170,11 +132,10 @@ TEST(RadarDriverCfgStartup, GivenASensorRefusingALineThenStartUpFailsNamingTheLi
   if (pty.slave.empty()) GTEST_SKIP() << "no pseudo-terminal available";
   const fs::path dir = temp_dir("error");
   const fs::path cfg = uart_config(dir, pty.slave);
-  std::vector<std::string> received;
-  std::thread sensor([&] { play_cli(pty, "channelCfg", received); });
+  FakeRadarCli sensor(pty, {"channelCfg"}, 5000);
   // WHEN the driver starts
   const DriverRun r = run_driver({"--config", cfg.string()}, dir);
-  sensor.join();
+  const std::vector<std::string>& received = sensor.received();
   // THEN it exits with the configuration error code (2) and one line naming the .cfg, the
   // channelCfg line, the command and the sensor's reply; nothing after it was sent
   EXPECT_EQ(r.exit_code, 2) << r.stderr_text;

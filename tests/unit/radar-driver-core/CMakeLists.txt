@@ -7,6 +7,6 @@ mmeloc_add_unit_test(NAME test_radar_driver_core
     test_dca1000_reader.cpp
     test_fmcw_processor.cpp
     alloc_counter.cpp
-  LINK mmeloc::radar_core mmeloc::geometry mmeloc::config
+  LINK mmeloc::radar_core mmeloc::geometry mmeloc::config mmeloc::test_support
   LABEL unit)
 

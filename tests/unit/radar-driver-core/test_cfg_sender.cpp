@@ -14,9 +14,12 @@
 
 #include "mmeloc/radar_driver/cfg_sender.hpp"
 #include "mmeloc/radar_driver/serial_port.hpp"
+#include "mmeloc/test_support/fake_radar_cli.hpp"
 
 using namespace mmeloc::radar_driver;
 using namespace std::chrono_literals;
+using mmeloc::test_support::FakeRadarCli;
+using mmeloc::test_support::Pty;
 
 namespace {
 
@@ -116,32 +119,6 @@ TEST(CfgSender, GivenNoReplyThenTimeout) {
 
 namespace {
 
-// A pseudo-terminal: the test holds the master side, the SerialPort opens the slave device.
-struct Pty {
-  int master = -1;
-  std::string slave;
-  Pty() {
-    master = posix_openpt(O_RDWR | O_NOCTTY);
-    if (master < 0 || grantpt(master) != 0 || unlockpt(master) != 0) return;
-    slave = ptsname(master);
-  }
-  ~Pty() {
-    if (master >= 0) close(master);
-  }
-  std::string read_line(int timeout_ms) {
-    std::string s;
-    char c = 0;
-    pollfd p{master, POLLIN, 0};
-    while (poll(&p, 1, timeout_ms) > 0 && ::read(master, &c, 1) == 1) {
-      if (c == '\n') return s;
-      s += c;
-    }
-    return s;
-  }
-  void write(const std::string& s) {
-    ASSERT_EQ(::write(master, s.data(), s.size()), static_cast<ssize_t>(s.size()));
-  }
-};
 
 }  // namespace
 
@@ -238,39 +215,6 @@ TEST(CfgSender, GivenAnUnknownCommandThenTheNotRecognizedReplyStopsSending) {
 
 namespace {
 
-// A fake IWR1843 CLI on the master side of a pseudo-terminal, in its own thread: echoes each
-// command, answers "Error -1" to the commands named in `refuse` and "Done" to the others, each
-// followed by the demo's prompt, until sensorStart, a refusal or 2 s of silence.
-class FakeRadarCli {
- public:
-  FakeRadarCli(Pty& pty, std::vector<std::string> refuse)
-      : pty_(pty), refuse_(std::move(refuse)), thread_([this] { run(); }) {}
-  ~FakeRadarCli() {
-    if (thread_.joinable()) thread_.join();
-  }
-  /// What the sensor received, once it has stopped answering.
-  const std::vector<std::string>& received() {
-    if (thread_.joinable()) thread_.join();
-    return received_;
-  }
-
- private:
-  void run() {
-    for (;;) {
-      const std::string cmd = pty_.read_line(2000);
-      if (cmd.empty()) return;
-      received_.push_back(cmd);
-      const std::string name = cmd.substr(0, cmd.find(' '));
-      const bool refused = std::find(refuse_.begin(), refuse_.end(), name) != refuse_.end();
-      pty_.write(cmd + "\r\n" + (refused ? "Error -1" : "Done") + "\r\nmmwDemo:/>");
-      if (refused || name == "sensorStart") return;
-    }
-  }
-  Pty& pty_;
-  std::vector<std::string> refuse_;
-  std::vector<std::string> received_;
-  std::thread thread_;
-};
 
 std::string shipped_cfg_line(const std::string& command_name) {
   std::ifstream in("config/radar/iwr1843_200hz.cfg");
