@@ -1,6 +1,7 @@
 #include "mmeloc/dds/node_cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <stdexcept>
 
 #include "mmeloc/config/reader.hpp"
@@ -24,11 +25,22 @@ void NodeDdsOverrides::apply(NodeDdsConfig& cfg) const {
     }
     cfg.domain_id = domain_id;
   }
+  if (!security_dir.empty()) {
+    if (!std::filesystem::is_directory(security_dir)) {
+      throw config::ConfigError("command line", 0, "--security-dir",
+                                "'" + security_dir +
+                                    "' is not a folder (the secure profile needs the airport's "
+                                    "certificates: deploy/security/make-certs.sh --out DIR)");
+    }
+    cfg.security_dir = security_dir;
+  }
 }
 
 void add_node_dds_options(CLI::App& cli, NodeDdsOverrides& o) {
   cli.add_option("--pad", o.pad_id, "pad id (overrides the pad file)");
   cli.add_option("--domain", o.domain_id, "DDS domain id 0..232 (overrides the pad file)");
+  cli.add_option("--security-dir", o.security_dir,
+                 "DDS Security: folder of make-certs.sh's files (overrides the pad file)");
 }
 
 }  // namespace mmeloc::dds

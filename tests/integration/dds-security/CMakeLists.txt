@@ -5,3 +5,11 @@ mmeloc_add_unit_test(NAME mmeloc_dds_security_tests
   LINK mmeloc::dds
   LABEL integration
   TIMEOUT 120)
+
+# What an eavesdropper on the airport network sees (loopback capture; needs CAP_NET_RAW, skipped
+# without it). Its own program: it needs process-wide Fast DDS settings of its own.
+mmeloc_add_unit_test(NAME mmeloc_dds_wire_tests
+  SOURCES test_dds_wire.cpp
+  LINK mmeloc::dds
+  LABEL integration
+  TIMEOUT 120)

@@ -3,9 +3,10 @@
 // THEN the pad A radar-driver and tracker exchange radar scans; a participant with no certificate
 //      reaches no secure reader; the radar-driver may not publish locations nor pad B's radar;
 //      a tampered permissions file and one signed with the participant's own identity key are
-//      refused; missing files are named.
+//      refused; missing files are named. (The wire capture is test_dds_wire.cpp.)
 #include <gtest/gtest.h>
 #include <unistd.h>
+
 
 #include <atomic>
 #include <chrono>
@@ -18,56 +19,17 @@
 #include <mmeloc/dds/topics.hpp>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "mmeloc/msg/DroneLocationPubSubTypes.h"
 #include "mmeloc/msg/RadarScanPubSubTypes.h"
+#include "security_fixture.hpp"
 
 namespace mmeloc::dds {
 namespace {
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
-
-fs::path g_certs;  // made once for the suite
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-class DdsSecurity : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    g_certs = fs::temp_directory_path() / ("mmeloc-certs-" + std::to_string(getpid()));
-    const std::string cmd = "bash deploy/security/make-certs.sh --out " + g_certs.string() +
-                            " --pads 'A B' > /dev/null";
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  }
-  static void TearDownTestSuite() { fs::remove_all(g_certs); }
-
-  void SetUp() override { domain_ = static_cast<int>(getpid() % 150) + 60; }
-
-  ParticipantConfig config(const std::string& pad, const std::string& service,
-                           bool secure = true) const {
-    ParticipantConfig c{.qos_file = shipped_qos_file(),
-                        .profile = std::string(profiles::kParticipantLocal),
-                        .domain_id = domain_,
-                        .name = pad + "/" + service};
-    if (secure) c.security = SecurityFiles::in_directory(g_certs, pad, service);
-    return c;
-  }
-
-  static msg::RadarScan scan(std::uint64_t seq) {
-    msg::RadarScan s;
-    s.header().seq(seq);
-    s.header().pad_id("A");
-    return s;
-  }
-
-  int domain_ = 0;
-};
 
 template <class F>
 std::string error_of(F&& f) {

@@ -1,6 +1,6 @@
-// GIVEN a pad file's dds settings and a node command line WHEN --pad / --domain are parsed and
-// applied THEN they replace the file's values, and a bad pad id or domain is a configuration error
-// naming the option.
+// GIVEN a pad file's dds settings and a node command line WHEN --pad / --domain / --security-dir
+// are parsed and applied THEN they replace the file's values, and a bad pad id, domain or
+// security folder is a configuration error naming the option.
 #include <gtest/gtest.h>
 
 #include <CLI/CLI.hpp>
@@ -69,4 +69,28 @@ TEST(NodeDdsOverrides, GivenDomainAbove232ThenConfigError) {
     EXPECT_NE(std::string(e.what()).find("233"), std::string::npos) << e.what();
   }
   EXPECT_EQ(c.domain_id, 3);
+}
+
+TEST(NodeDdsOverrides, GivenSecurityDirThenEachParticipantUsesItsInstanceFiles) {
+  NodeDdsConfig c = from_file();
+  const std::string dir = testing::TempDir();
+  parse({"--security-dir", dir}).apply(c);
+  const auto p = c.participant("tracker");
+  ASSERT_TRUE(p.security.has_value());
+  EXPECT_EQ(p.security->identity_certificate.filename(), "identity_A_tracker.pem");
+  EXPECT_EQ(p.security->permissions.filename(), "permissions_A_tracker.p7s");
+  EXPECT_FALSE(from_file().participant("tracker").security.has_value());  // off without it
+}
+
+TEST(NodeDdsOverrides, GivenMissingSecurityDirThenConfigErrorNamesItAndTheScript) {
+  NodeDdsConfig c = from_file();
+  try {
+    parse({"--security-dir", "/no/such/certs"}).apply(c);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key_path(), "--security-dir");
+    EXPECT_NE(std::string(e.what()).find("/no/such/certs"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("make-certs.sh"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(c.security_dir.empty());
 }
