@@ -1,7 +1,7 @@
 # The paper's outdoor default (section 6.1): DJI M30T, zigzag over 3 m x 2 m at 5-6 m, open test
 # site.
-# Differs from indoor_default.yaml in: drone model (dji_m30t), altitude_m [5, 6], outdoor scene
-# (ground only, no room or mesh, 20000 lx), duration 30 s.
+# Differs from indoor_default.yaml in: drone model (dji_m30t, with its real rotor geometry below),
+# altitude_m [5, 6], outdoor scene (ground only, no room or mesh, 20000 lx), duration 30 s.
 version: 1
 description: "outdoor default: M30T, zigzag 3 x 2 m at 5-6 m, medium speed, daylight, ground only"
 seed: 1
@@ -9,6 +9,19 @@ duration_s: 30.0            # [s]
 
 drone:
   model: dji_m30t
+  # The catalogue's M30T fits four 0.16 m discs into the paper's 0.49 x 0.61 m, which DJI quotes
+  # *without* propellers: its discs then overlap front-to-back and side-to-side into one blob in
+  # the image (no rotor structure to see). The real airframe: 668 mm diagonal wheelbase (hubs at
+  # +-0.19 m x +-0.275 m, the 470 x 585 mm body's proportions), ~17-inch (0.42 m) two-blade
+  # propellers: left and right discs 0.13 m apart, front and rear overlapping by 0.04 m (as on
+  # the real stacked arms). Footprint with the propellers 0.80 x 0.97 m.
+  size_m: [0.80, 0.97, 0.22]  # [m] with the propellers
+  rotor_radius_m: 0.21        # [m]
+  rotors:                     # quad-X, hubs in the rotor plane (top of the 0.22 m body)
+    - {position_m: [0.19, -0.275, 0.11], spin: ccw}   # front right
+    - {position_m: [-0.19, 0.275, 0.11], spin: ccw}   # rear left
+    - {position_m: [0.19, 0.275, 0.11], spin: cw}     # front left
+    - {position_m: [-0.19, -0.275, 0.11], spin: cw}   # rear right
   rotor_rev_per_s_spread: 0.02   # [-] per-rotor speed spread, uniform +-2 %
 
 trajectory:

@@ -91,7 +91,10 @@ int main(int argc, char** argv) {
 
     const std::string partition = mdds::pad_partition(pad);
     mdds::Participant participant(
-        {.profile = profile, .domain_id = domain, .name = pad + "/test-tracker-feed"});
+        {.profile = profile,
+         .domain_id = domain,
+         .name = pad + "/test-tracker-feed",
+         .security = std::nullopt});
     auto events_writer = participant.make_writer<msg::EventPacketPubSubType>(
         mdds::topics::kEvents, mdds::profiles::kSensorStreamLarge, partition);
     auto radar_writer = participant.make_writer<msg::RadarScanPubSubType>(

@@ -73,6 +73,21 @@ TEST(Alignment, GivenAPointNearTheRayButOutsideTheBoxAngleWhenAlignedThenRejecte
   EXPECT_EQ(owner[0], -1);
 }
 
+// GIVEN a large drone's box at 5.5 m (an M30T: 170 x 200 px, its rotor tips ~0.6 m off the
+//       centre) and a radar point 0.6 m to the side of the box's ray, inside the box
+// WHEN aligned  THEN aligned: the range-only gate (0.2 + 0.05 x 5.5 = 0.475 m) would refuse it,
+//      the box's own cone (half-diagonal 131 px = 5.1 deg, + 5 deg margin: 0.98 m) admits it
+TEST(Alignment, GivenALargeBoxAndAPointInsideItBeyondTheRangeGateWhenAlignedThenAligned) {
+  const ConsistencyAlignment a(AlignmentParams{}, pad_camera());
+  const Box boxes[] = {Box::from_centre(640, 360, 170, 200)};
+  const RadarScanE scan = scan_of({Eigen::Vector3d(0.6, 0.0, 5.5)});
+  std::vector<BoxAlignment> out;
+  std::vector<int> owner;
+  a.align(boxes, scan, out, owner);
+  ASSERT_TRUE(out[0].supported());
+  EXPECT_EQ(owner[0], 0);
+}
+
 TEST(Alignment, GivenABoxWithNoPointNearItsRayWhenAlignedThenUnsupported) {
   const ConsistencyAlignment a(AlignmentParams{}, pad_camera());
   const Box boxes[] = {Box::from_centre(200, 200, 60, 60), Box::from_centre(1000, 500, 60, 60)};

@@ -175,6 +175,26 @@ TEST(Structure, GivenHandMadeEllipsesWhenScoredThenTheFormulaValues) {
   EXPECT_EQ(score_symmetry({}, c, p).score, 0.0);
 }
 
+// GIVEN the two visible discs of a half-hidden quad, mirrored about the box centre, with two
+//       small fragments beside them (a disc split by the occluder's edge)
+// WHEN scored  THEN the two largest clusters score as a pair (1.0, two rotors) whatever else was
+//      found; without accept_merged_pairs only as a quad whose fragments mirror nothing (0.66,
+//      the figure before the two largest were scored as a pair whenever more were found)
+TEST(Structure, GivenTwoMirroredDiscsWithFragmentsWhenScoredThenTheTwoLargestScoreAsAPair) {
+  const StructureParams p;
+  const Eigen::Vector2d c(100, 100);
+  RotorEllipse found[] = {ellipse_at(100, 40), ellipse_at(100, 160), ellipse_at(130, 60, 8, 6),
+                          ellipse_at(75, 150, 10, 6)};
+  found[2].events = 12;
+  found[3].events = 9;
+  const auto s = score_symmetry(found, c, p);
+  EXPECT_NEAR(s.score, 1.0, 1e-12);
+  EXPECT_EQ(s.rotor_count, 2);
+  StructureParams strict = p;
+  strict.accept_merged_pairs = false;
+  EXPECT_LT(score_symmetry(found, c, strict).score, 0.8);
+}
+
 TEST(Structure, GivenMirroredClustersOffTheBoxCentreWhenScoredThenTheMirrorErrorCounts) {
   const StructureParams p;  // mirror_sigma 0.25
   // Pairs mirrored about (100, 100) but scored about (110, 100): every mirror misses by 20 px,

@@ -115,21 +115,32 @@ TEST(TrackerEval, GivenIndoorDefaultThenDroneEventsAndPointsAndBoxCentreMeetTheF
   expect_one_landing_id(r);
 }
 
-// Disabled: the simulated outdoor default produces ~22 M ev/s (44 M events in 2 s, 99.5 %
-// background), against the paper's ~3 M ev/s with 25 % noise (Fig. 2b); CCT finds no drone in
-// it. An event-simulator matter (outdoor sky radiometry / noise), see the tracker README.
-TEST(TrackerEval, DISABLED_GivenOutdoorDefaultThenDroneEventsAndPointsMeetTheFigures) {
-  const te::EvalResult r = run_in_view("outdoor_default", 2.0);
+// GIVEN the outdoor default (M30T at 5-6 m against a 20000 lx overcast sky, the real airframe's
+//       rotor geometry; ~45 M ev/s, 99.5 % of them the drone's: its dark blades against the sky
+//       are the scene's only contrast, background activity ~0.1 Hz/px in daylight)
+// WHEN 1.3 s go through both simulators and CCT (1 s after the warm-up; a longer window costs
+//      seconds of simulation per second at this rate)
+// THEN >= 90 % recall and precision for events and radar points, both readings.
+// Fig. 2c precision (background removed / removed) is a thin figure here: ~13 background radar
+// points in the window against ~900 drone points, so two drone points removed would bring it
+// under 90 %; hence the §6.3 drone recall of the points is asked to be >= 99 % as well.
+TEST(TrackerEval, GivenOutdoorDefaultThenDroneEventsAndPointsMeetTheFigures) {
+  const te::EvalResult r = run_in_view("outdoor_default", 1.3);
   expect_filtering_figures(r);
+  EXPECT_GE(r.radar_confusion.drone_recall(), 0.99);
   EXPECT_GE(r.tracked_fraction(), 0.95);
+  expect_landing_track_stays_on_the_drone(r);
+  expect_one_landing_id(r);
 }
 
 // GIVEN half the drone hidden by an occluder  THEN still tracked in >= 95 % of slices
 TEST(TrackerEval, GivenFiftyPercentOcclusionThenTrackedInAtLeast95PercentOfSlices) {
   const te::EvalResult r = run_in_view("occlusion_50", 2.0);
-  // The cold start of the window is no part of the figure: half the rotors give the symmetry
-  // evidence more slowly (~0.6 s to the first measurement against 0.06 s unoccluded).
-  EXPECT_LT(r.first_measurement_s, 1.0);
+  // Acquired within the warm-up: the two visible rotors score as a pair even when fragments of
+  // a disc come with them (0.07 s to the first measurement; 0.06 s unoccluded).
+  EXPECT_GE(r.first_measurement_s, 0.0);
+  EXPECT_LT(r.first_measurement_s, 0.3);
+  EXPECT_GE(r.tracked_fraction(), 0.95);
   EXPECT_GE(r.tracked_fraction_since_acquisition(), 0.95);
   expect_landing_track_stays_on_the_drone(r);
   expect_one_landing_id(r);
@@ -179,12 +190,30 @@ TEST(TrackerEval, GivenAShadowEdgeThenTheLandingTrackStaysOnTheDrone) {
   expect_landing_track_stays_on_the_drone(run("distractors_all", 1.6, t0));
 }
 
-// GIVEN a second drone hovering beside the area  THEN the landing one keeps one track id
+// GIVEN a second drone hovering beside the area (outside the image: seen by the radar only)
+// THEN the landing one keeps one track id
 TEST(TrackerEval, GivenASecondDroneHoveringThenTheLandingDroneKeepsItsId) {
   const te::EvalResult r = run_in_view("multi_drone", 2.0);
   expect_landing_track_stays_on_the_drone(r);
   expect_one_landing_id(r);
   EXPECT_GE(r.tracked_fraction(), 0.95);
+}
+
+// GIVEN a second drone hovering in view (a Mavic 2 over the area's corner, 0.2 m above the
+//       landing drone's altitude band) while the landing one flies its zigzag
+// WHEN 2 s go through both simulators and CCT
+// THEN both are seen as drones (the hovering one has a non-landing drone track over its true
+//      image), the landing one keeps one id, and every measurement names it (its box on the
+//      landing drone, never holding mostly the hovering one's events)
+TEST(TrackerEval, GivenASecondDroneHoveringInViewThenBothAreTrackedAndTheLandingOneKeepsItsId) {
+  const te::EvalResult r = run_in_view("multi_drone_in_view", 2.0);
+  EXPECT_GE(r.other_drone_visible_slices, r.eval_slices);  // in view throughout
+  EXPECT_GE(static_cast<double>(r.other_drone_tracked_slices),
+            0.8 * static_cast<double>(r.other_drone_visible_slices));
+  expect_landing_track_stays_on_the_drone(r);
+  expect_one_landing_id(r);
+  EXPECT_GE(r.tracked_fraction(), 0.95);
+  EXPECT_EQ(r.measured_slices, r.tracked_slices);
 }
 
 // GIVEN the indoor default with bad input in every packet and scan (a pixel out of range, an

@@ -309,6 +309,22 @@ EvalResult evaluate(const EvalOptions& o) {
     const bool visible = px && px->x() >= 0 && px->y() >= 0 &&
                          px->x() < calibration.camera.width && px->y() < calibration.camera.height;
     if (visible) ++r.visible_slices;
+    for (const scenario::DroneState& other : event_world.other_drones(1e-9 * slice_end_ns)) {
+      const std::optional<Eigen::Vector2d> other_px = camera.project(T_EW * other.p_W);
+      constexpr double kInside = 30.0;  // [px]
+      if (!other_px || other_px->x() < kInside || other_px->y() < kInside ||
+          other_px->x() >= calibration.camera.width - kInside ||
+          other_px->y() >= calibration.camera.height - kInside) {
+        continue;
+      }
+      ++r.other_drone_visible_slices;
+      const auto& tracks = cct.tracks();
+      if (std::any_of(tracks.begin(), tracks.end(), [&](const tracker::ObjectTrack& tr) {
+            return tr.is_drone && !tr.is_landing && tr.box.contains(other_px->x(), other_px->y());
+          })) {
+        ++r.other_drone_tracked_slices;
+      }
+    }
     if (m && r.first_measurement_s < 0) r.first_measurement_s = 1e-9 * (slice_end_ns - start_ns);
     if (visible && r.first_measurement_s >= 0) ++r.visible_since_first;
     const bool silent_part = slice_end_ns >= silent_from_ns;
@@ -327,6 +343,8 @@ EvalResult evaluate(const EvalOptions& o) {
     if (!m) continue;
     if (r.first_measurement_s < 0) r.first_measurement_s = 1e-9 * (slice_end_ns - start_ns);
     ++r.measured_slices;
+    r.mean_symmetry_score += m->symmetry_score;
+    r.mean_confidence += m->confidence;
     if (m->flags & tracker::flags::kRadarSilent) ++r.measurements_radar_silent;
     if (m->flags & tracker::flags::kRadarValid) ++r.measurements_with_radar;
     const tracker::Box box = tracker::Box::from_centre(m->box_cx, m->box_cy, m->box_width,
@@ -365,6 +383,10 @@ EvalResult evaluate(const EvalOptions& o) {
       count(r.radar_confusion_all, truth, kept);
       if (stamp >= warmup_end_ns) count(r.radar_confusion, truth, kept);
     }
+  }
+  if (r.measured_slices > 0) {
+    r.mean_symmetry_score /= static_cast<double>(r.measured_slices);
+    r.mean_confidence /= static_cast<double>(r.measured_slices);
   }
   r.box_error_px = distribution(std::move(box_errors));
   r.origin_error_px = distribution(std::move(origin_errors));
@@ -416,6 +438,15 @@ std::string format_report(const EvalResult& r) {
   s += fmt::format("landing track       ids{}, {} switches, {} slices on another object, {} off target\n",
                    ids.empty() ? " none" : ids, r.id_switches, r.wrong_object_slices,
                    r.off_target_slices);
+  s += fmt::format("measurement scores  symmetry {:.3f}, confidence {:.3f} (means)\n",
+                   r.mean_symmetry_score, r.mean_confidence);
+  if (r.other_drone_visible_slices > 0) {
+    s += fmt::format("other drone         in view {} slices, tracked as a non-landing drone {} "
+                     "({:.2f} %)\n",
+                     r.other_drone_visible_slices, r.other_drone_tracked_slices,
+                     100.0 * static_cast<double>(r.other_drone_tracked_slices) /
+                         static_cast<double>(r.other_drone_visible_slices));
+  }
   if (r.injected_events + r.injected_points > 0) {
     s += fmt::format("injected bad input  {} events, {} points\n", r.injected_events,
                      r.injected_points);

@@ -58,7 +58,13 @@ void ConsistencyAlignment::align(std::span<const Box> boxes, const RadarScanE& s
       const double along = rays[b].dot(P);
       if (!(along > 0.0)) continue;
       const double perp = (P - along * rays[b]).norm();
-      const double gate = params_.perp_base_m + params_.perp_per_m * along;
+      // The perpendicular gate grows with the range; a large drone is wider still (an M30T's
+      // rotor tips lie 0.6 m off its centre, beyond the 0.48 m gate at 5.5 m), and the radar's
+      // coarse angles scatter its points further: a point inside the box's own cone widened by
+      // the angle margin (what the angle gate admits) is admitted too.
+      const double gate =
+          std::max(params_.perp_base_m + params_.perp_per_m * along,
+                   along * std::tan(std::min(max_angle[b], 0.5 * std::numbers::pi - 0.1)));
       const double ratio = perp / gate;
       if (ratio > 1.0) continue;
       const double angle = std::atan2(perp, along);

@@ -62,8 +62,12 @@ SymmetryScore score_symmetry(std::span<const RotorEllipse> ellipses, const Eigen
                      static_cast<double>(m) / static_cast<double>(k);
     if (s > best.score) best = {s, k};
   }
-  if (params.accept_merged_pairs && sorted.size() == 2) {
-    const double s = pairing_and_distance(sorted, centre, params);
+  // Two discs side by side merge into one cluster each side; and where only two rotors are seen
+  // (half the drone hidden, the box on the visible half) the pair may come with fragments of a
+  // disc split by its quiet hub or by the occluder's edge: the two largest clusters are scored
+  // as a pair whatever else was found.
+  if (params.accept_merged_pairs && sorted.size() >= 2) {
+    const double s = pairing_and_distance(std::span(sorted).first(2), centre, params);
     if (s > best.score) best = {s, 2};
   }
   return best;

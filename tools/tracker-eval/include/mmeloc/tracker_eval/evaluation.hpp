@@ -113,6 +113,16 @@ struct EvalResult {
   Distribution box_error_px;
   Distribution origin_error_px;  ///< [px] the same against the projected body origin
   double first_measurement_s = -1.0;  ///< [s] from the start to the first measurement (-1: none)
+  /// Means over the measured slices after the warm-up of the measurement's symmetry score and
+  /// confidence [0..1] (what the measurement says of its own quality).
+  double mean_symmetry_score = 0.0;
+  double mean_confidence = 0.0;
+
+  /// After the warm-up: slices in which another (non-target) drone's body origin projects at
+  /// least 30 px inside the image, and of them those in which a track CCT classifies as a drone
+  /// but not as the landing one has its box over it (the second drone is seen as a drone).
+  std::uint64_t other_drone_visible_slices = 0;
+  std::uint64_t other_drone_tracked_slices = 0;
 
   std::uint64_t id_switches = 0;      ///< landing track id changes between measurements
   std::vector<std::uint32_t> landing_ids;  ///< distinct landing track ids, in order of first use

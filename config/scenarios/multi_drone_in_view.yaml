@@ -1,0 +1,69 @@
+# Multiple drones, both in view: a DJI Mavic 2 hovers over the corner of the flight area, 0.2 m
+# above the top of the landing drone's altitude band, inside the camera's view for the whole run
+# (image ~(1172, 502) px) and seen by the radar (~4 points per frame; higher up, near the 5 m
+# mesh, its returns drown in the mesh's). multi_drone.yaml keeps it beyond the area (radar only).
+# Differs from indoor_default.yaml in: distractors (one drone).
+version: 1
+description: "multi drone in view: a Mavic 2 hovering over the area's corner, otherwise the indoor default"
+seed: 1
+duration_s: 25.0            # [s]
+
+drone:
+  model: dji_mini_3_pro
+  rotor_rev_per_s_spread: 0.02   # [-] per-rotor speed spread, uniform +-2 %
+
+trajectory:
+  kind: zigzag
+  speed: medium             # slow | medium | rapid, or mean_speed_mps
+  yaw:
+    mode: fixed
+    initial_rad: 0.0        # [rad]
+  center_m: [0.0, 0.0]      # [m] area centre over the pad (x, y in W)
+  area_m: [3.0, 2.0]        # [m] extent along x (legs) and y (sweep)
+  altitude_m: [3.0, 4.0]    # [m] band
+  altitude_period_s: 12.0   # [s]
+  legs_per_sweep: 6
+  turn_overshoot_m: 0.4     # [m] distance a leg reversal travels beyond the straight leg
+
+scene:
+  environment: indoor
+  illuminance_lux: 400.0    # [lx]
+  ground:
+    reflectance: 0.3
+    radar_reflectivity: 0.6
+  room:
+    size_m: [10.0, 8.0]     # [m] x, y, centred on the pad
+    height_m: 6.0           # [m]
+    wall_reflectance: 0.6
+    wall_radar_reflectivity: 0.8
+    ceiling_reflectance: 0.7
+    ceiling_radar_reflectivity: 0.8
+  ceiling_mesh:
+    height_m: 5.0           # [m]
+    cell_m: 0.05            # [m]
+    wire_diameter_m: 0.002  # [m]
+    reflectance: 0.5
+    radar_reflectivity: 0.3
+  boxes: []
+
+distractors:
+  - kind: drone              # a second drone hovering over the flight area's corner
+    model: dji_mavic_2
+    rotor_rev_per_s_spread: 0.02
+    position_m: [1.5, 0.4, 4.2]  # [m] in the image: x/z = 0.36, y/z = 0.10 (limits 0.43, 0.24)
+    sway:
+      amplitude_m: [0.05, 0.05, 0.03]  # [m]
+      period_s: [4.1, 5.3, 3.7]        # [s]
+    yaw_rad: 0.5               # [rad]
+
+occlusion:
+  fraction: 0.0
+  side: "+x"
+
+imu:
+  rate_hz: 400.0                    # [Hz]
+  noise: true
+  accel_noise_density: 2.0e-3       # [m/s^2/sqrt(Hz)]
+  gyro_noise_density: 1.7e-4        # [rad/s/sqrt(Hz)]
+  accel_bias_mps2: [0.05, -0.03, 0.08]        # [m/s^2]
+  gyro_bias_rad_per_s: [0.002, -0.001, 0.003]  # [rad/s]
