@@ -7,7 +7,9 @@
 // BM_RecordFullPadOverDds: mmeloc-recorder records the same pad published over DDS (shared memory)
 // by mmeloc-test-recorder-feed for MMELOC_BENCH_SECONDS (default 10) seconds. Counters: lost
 // (published minus recorded, all topics), cpu_cores (recorder CPU time over the publishing time),
-// peak_rss_MiB (recorder VmHWM), payload_MBps.
+// peak_rss_MiB (recorder VmHWM), payload_MBps. MMELOC_BENCH_RECORDER_BIN runs another
+// mmeloc-recorder binary (e.g. a saved build from before a change, for a before/after comparison
+// under the same load).
 #include <benchmark/benchmark.h>
 #include <signal.h>
 #include <spawn.h>
@@ -55,6 +57,7 @@ fs::path scratch(const std::string& name) {
 void BM_BagWriteFullPadSecond(benchmark::State& state) {
   const bool full_sync = state.range(0) != 0;
   const int page_size = static_cast<int>(state.range(1));
+  const std::int64_t cache_bytes = state.range(2) << 20;  // 0: SQLite's default 2 MB
   std::vector<std::vector<std::uint8_t>> payloads;
   for (const auto& s : kFullPad) payloads.emplace_back(s.bytes, 0x42);
   int run = 0;
@@ -64,7 +67,8 @@ void BM_BagWriteFullPadSecond(benchmark::State& state) {
     fs::remove(file);
     state.ResumeTiming();
     {
-      rec::BagWriter w(file, {.synchronous_full = full_sync, .page_size = page_size});
+      rec::BagWriter w(file, {.synchronous_full = full_sync, .max_page_count = 0,
+                              .page_size = page_size, .cache_bytes = cache_bytes});
       std::vector<std::int64_t> ids;
       for (const auto& s : kFullPad) ids.push_back(w.add_topic({s.topic, "T", "", "", "A"}));
       std::vector<std::uint64_t> seq(std::size(kFullPad), 0);
@@ -89,8 +93,9 @@ void BM_BagWriteFullPadSecond(benchmark::State& state) {
   for (const auto& s : kFullPad) bytes += static_cast<std::size_t>(s.rate_hz) * s.bytes;
   state.SetBytesProcessed(static_cast<std::int64_t>(bytes) * state.iterations());
 }
-BENCHMARK(BM_BagWriteFullPadSecond)->ArgNames({"fsync_per_commit", "page_size"})
-    ->Args({1, 4096})->Args({1, 16384})->Args({0, 65536})->Args({1, 65536})
+BENCHMARK(BM_BagWriteFullPadSecond)->ArgNames({"fsync_per_commit", "page_size", "cache_MiB"})
+    ->Args({1, 4096, 16})->Args({1, 16384, 16})->Args({0, 65536, 16})->Args({1, 65536, 0})
+    ->Args({1, 65536, 1})->Args({1, 65536, 4})->Args({1, 65536, 16})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
 pid_t spawn(const std::vector<std::string>& argv) {
@@ -130,6 +135,8 @@ void BM_RecordFullPadOverDds(benchmark::State& state) {
   const char* env = std::getenv("MMELOC_BENCH_SECONDS");
   const double seconds = env != nullptr ? std::atof(env) : 10.0;
   const std::string domain = std::to_string(getpid() % 200 + 10);
+  const char* bin_env = std::getenv("MMELOC_BENCH_RECORDER_BIN");
+  const std::string recorder_bin = bin_env != nullptr ? bin_env : MMELOC_RECORDER_BIN;
   const fs::path source = MMELOC_SOURCE_DIR;
   // The shipped pad file names its QoS file relative to the source tree.
   fs::current_path(source);
@@ -137,7 +144,7 @@ void BM_RecordFullPadOverDds(benchmark::State& state) {
     const fs::path bag_file = scratch("dds.db3");
     const fs::path counts = scratch("counts.txt");
     fs::remove(bag_file);
-    const pid_t recorder = spawn({MMELOC_RECORDER_BIN, "record", "--config",
+    const pid_t recorder = spawn({recorder_bin, "record", "--config",
                                   (source / "config/recorder/recorder.yaml").string(), "-o", bag_file.string(),
                                   "--domain", domain, "--participant-profile",
                                   "mmeloc_participant_local"});

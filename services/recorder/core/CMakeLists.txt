@@ -5,6 +5,8 @@ mmeloc_add_library(NAME recorder_core
   SOURCES
     src/bag.cpp
     src/split_writer.cpp
+    src/recording.cpp
+    src/record_pipeline.cpp
     src/gap_tracker.cpp
     src/cdr_header.cpp
     src/mcap_writer.cpp

@@ -22,6 +22,6 @@ std::string idl_file_text(std::string_view stem) {
 " @ONLY)
 
 mmeloc_add_executable(NAME mmeloc-recorder
-  SOURCES main.cpp topic_catalog.cpp record.cpp replay.cpp export.cpp ${idl_source}
+  SOURCES main.cpp topic_catalog.cpp csv_rows.cpp record.cpp replay.cpp export.cpp ${idl_source}
   LINK mmeloc::recorder_core mmeloc::app mmeloc::dds mmeloc::stats CLI11::CLI11 spdlog::spdlog)
 target_include_directories(mmeloc-recorder PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,13 +1,18 @@
-// `mmeloc-recorder info` and `mmeloc-recorder export`.
+// `mmeloc-recorder info` and `mmeloc-recorder export`. Both take a recording: one file, or a split
+// recording (numbered files) given by its first file, its directory or its base name, read as one
+// (mmeloc/recorder/recording.hpp); they print which files they read and any gap in the set.
+#include <algorithm>
 #include <cinttypes>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 
 #include "commands.hpp"
-#include "mmeloc/recorder/bag.hpp"
-#include "mmeloc/recorder/cdr_header.hpp"
+#include "csv_rows.hpp"
 #include "mmeloc/recorder/mcap_writer.hpp"
+#include "mmeloc/recorder/recording.hpp"
 #include "mmeloc/recorder/trajectory.hpp"
 #include "topic_catalog.hpp"
 
@@ -19,7 +24,7 @@ namespace rec = mmeloc::recorder;
 
 double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
-app::ExitCode export_mcap(const rec::BagReader& bag, const ExportOptions& o) {
+app::ExitCode export_mcap(const rec::Recording& bag, const ExportOptions& o) {
   rec::McapWriter mcap(o.output, "", "mmeloc-recorder");
   std::map<std::string, std::uint16_t> schemas;  // type name -> schema id
   std::map<std::int64_t, std::uint16_t> channels;  // bag topic id -> channel id
@@ -52,7 +57,7 @@ app::ExitCode export_mcap(const rec::BagReader& bag, const ExportOptions& o) {
 }
 
 /// The one topic (and pad) a trajectory export reads.
-bool single_topic(const rec::BagReader& bag, const ExportOptions& o, const std::string& fallback,
+bool single_topic(const rec::Recording& bag, const ExportOptions& o, const std::string& fallback,
                   rec::ReadFilter& filter, const TopicKind*& kind) {
   const std::string topic = o.topics.empty() ? fallback : o.topics.front();
   if (o.topics.size() > 1) {
@@ -83,12 +88,22 @@ bool single_topic(const rec::BagReader& bag, const ExportOptions& o, const std::
 
 }  // namespace
 
+/// The files read, on stderr for the exports (their stdout is the summary line), and a warning for
+/// every gap in a split set.
+static void report_files(const rec::Recording& r, std::FILE* to) {
+  std::fputs(r.describe().c_str(), to);
+  for (const auto& f : r.files().missing_files) {
+    std::fprintf(stderr, "mmeloc-recorder: warning: %s is missing from the split recording: its "
+                 "messages are not in the output\n", f.c_str());
+  }
+}
+
 app::ExitCode run_info(const std::vector<std::string>& files) {
   for (const auto& file : files) {
     try {
-      rec::BagReader bag(file);
+      rec::Recording bag(file);
       const auto meta = bag.meta();
-      const auto topics = bag.topics();
+      const auto& topics = bag.topics();
       std::int64_t first = 0, last = 0;
       std::uint64_t total = 0, missing = 0, bytes = 0;
       for (const auto& t : topics) {
@@ -99,7 +114,7 @@ app::ExitCode run_info(const std::vector<std::string>& files) {
         missing += t.missing;
         bytes += t.bytes;
       }
-      std::printf("file:      %s\n", file.c_str());
+      report_files(bag, stdout);
       for (const auto& [k, v] : meta) std::printf("meta:      %s = %s\n", k.c_str(), v.c_str());
       std::printf("messages:  %llu (%llu B payload)\n", static_cast<unsigned long long>(total),
                   static_cast<unsigned long long>(bytes));
@@ -126,6 +141,10 @@ app::ExitCode run_info(const std::vector<std::string>& files) {
           std::printf(" %s %llu", reason.c_str(), static_cast<unsigned long long>(n));
         std::printf("\n");
       }
+      if (!bag.files().missing_files.empty()) {
+        std::printf("\nset gaps:  %zu file(s) missing from the numbered set (listed above)\n",
+                    bag.files().missing_files.size());
+      }
     } catch (const rec::BagFormatError& e) {
       std::fprintf(stderr, "mmeloc-recorder: %s\n", e.what());
       return app::ExitCode::kInputError;
@@ -134,79 +153,164 @@ app::ExitCode run_info(const std::vector<std::string>& files) {
   return app::ExitCode::kOk;
 }
 
+namespace {
+
+/// `mmeloc/drone_location` -> `mmeloc_drone_location.csv`.
+std::string csv_file_name(const std::string& topic) {
+  std::string name = topic;
+  std::replace(name.begin(), name.end(), '/', '_');
+  return name + ".csv";
+}
+
+/// Every selected topic as CSV with its decoded fields (csv_rows.hpp), after the delivery columns.
+/// One topic: into `-o`; several (or `-o` an existing directory): one file per topic in `-o`.
+app::ExitCode export_csv(const rec::Recording& bag, const ExportOptions& o) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> names;
+  for (const auto& t : bag.topics()) {
+    const bool topic_ok =
+        o.topics.empty() || std::find(o.topics.begin(), o.topics.end(), t.name) != o.topics.end();
+    const bool pad_ok =
+        o.pads.empty() || std::find(o.pads.begin(), o.pads.end(), t.pad) != o.pads.end();
+    if (topic_ok && pad_ok && std::find(names.begin(), names.end(), t.name) == names.end()) {
+      names.push_back(t.name);
+    }
+  }
+  for (const auto& wanted : o.topics) {
+    if (std::find(names.begin(), names.end(), wanted) == names.end()) {
+      std::fprintf(stderr, "mmeloc-recorder: export csv: topic '%s' is not in the recording%s\n",
+                   wanted.c_str(), o.pads.empty() ? "" : " (for the pads given)");
+      return app::ExitCode::kConfigError;
+    }
+  }
+  if (names.empty()) {
+    std::fprintf(stderr, "mmeloc-recorder: export csv: nothing selected (no topic of the pads "
+                 "given)\n");
+    return app::ExitCode::kConfigError;
+  }
+  std::error_code ec;
+  const bool to_dir = fs::is_directory(o.output, ec) || names.size() > 1;
+  if (to_dir) {
+    fs::create_directories(o.output, ec);
+    if (ec) {
+      std::fprintf(stderr, "mmeloc-recorder: export csv: cannot create the directory %s (%s); "
+                   "several topics go to one file each in it\n", o.output.c_str(),
+                   ec.message().c_str());
+      return app::ExitCode::kRuntimeError;
+    }
+  }
+  struct Out {
+    fs::path path;
+    std::ofstream stream;
+    bool header = false;
+    std::uint64_t rows = 0, messages = 0;
+  };
+  std::map<std::string, Out> outs;
+  for (const auto& name : names) {
+    Out& out = outs[name];
+    out.path = to_dir ? fs::path(o.output) / csv_file_name(name) : fs::path(o.output);
+    out.stream.open(out.path, std::ios::trunc);
+    if (!out.stream) {
+      std::fprintf(stderr, "mmeloc-recorder: export: cannot create %s\n", out.path.c_str());
+      return app::ExitCode::kRuntimeError;
+    }
+  }
+  const std::vector<std::string> delivery = {"topic", "pad", "receive_ns", "source_ns",
+                                             "writer_seq", "bytes"};
+  rec::ReadFilter filter;
+  filter.topics = o.topics;
+  filter.pads = o.pads;
+  CsvRows cells;
+  std::vector<std::string> row;
+  std::uint64_t bad = 0;
+  bag.for_each(filter, [&](const rec::TopicRecord& t, const rec::MessageOut& m) {
+    if (!csv_rows(t.type_name, m.data, cells)) {
+      ++bad;
+      return true;
+    }
+    Out& out = outs.at(t.name);
+    if (!out.header) {
+      row = delivery;
+      row.insert(row.end(), cells.columns.begin(), cells.columns.end());
+      rec::write_csv_row(out.stream, row);
+      out.header = true;
+    }
+    for (const auto& values : cells.rows) {
+      row = {t.name, t.pad, std::to_string(m.receive_ns), std::to_string(m.source_ns),
+             std::to_string(m.writer_seq), std::to_string(m.data.size())};
+      row.insert(row.end(), values.begin(), values.end());
+      rec::write_csv_row(out.stream, row);
+      ++out.rows;
+    }
+    ++out.messages;
+    return true;
+  });
+  for (auto& [name, out] : outs) {
+    out.stream.close();
+    if (!out.stream) {
+      std::fprintf(stderr, "mmeloc-recorder: export: cannot write %s\n", out.path.c_str());
+      return app::ExitCode::kRuntimeError;
+    }
+    std::printf("export: %s: %llu messages, %llu rows -> %s\n", name.c_str(),
+                static_cast<unsigned long long>(out.messages),
+                static_cast<unsigned long long>(out.rows), out.path.c_str());
+  }
+  if (bad > 0) {
+    std::fprintf(stderr, "mmeloc-recorder: export csv: %llu samples did not decode as their "
+                 "recorded type\n", static_cast<unsigned long long>(bad));
+    return app::ExitCode::kInputError;
+  }
+  return app::ExitCode::kOk;
+}
+
+}  // namespace
+
 app::ExitCode run_export(const ExportOptions& o) {
   try {
-    rec::BagReader bag(o.file);
+    rec::Recording bag(o.file);
+    report_files(bag, stderr);
     if (o.format == "mcap") return export_mcap(bag, o);
+    if (o.format == "csv") return export_csv(bag, o);
+    if (o.format != "tum" && o.format != "trajectory-csv") {
+      std::fprintf(stderr, "mmeloc-recorder: export: unknown format '%s'\n", o.format.c_str());
+      return app::ExitCode::kConfigError;
+    }
 
+    rec::ReadFilter filter;
+    const TopicKind* kind = nullptr;
+    if (!single_topic(bag, o, "mmeloc/drone_location", filter, kind)) {
+      return app::ExitCode::kConfigError;
+    }
+    if (kind->trajectory_columns.empty()) {
+      std::fprintf(stderr, "mmeloc-recorder: export %s: %s is not a trajectory topic (use "
+                   "mmeloc/drone_location or mmeloc/ground_truth)\n", o.format.c_str(),
+                   kind->topic.c_str());
+      return app::ExitCode::kConfigError;
+    }
     std::ofstream out(o.output, std::ios::trunc);
     if (!out) {
       std::fprintf(stderr, "mmeloc-recorder: export: cannot create %s\n", o.output.c_str());
       return app::ExitCode::kRuntimeError;
     }
     std::uint64_t rows = 0, bad = 0;
-    rec::ReadFilter filter;
-    const TopicKind* kind = nullptr;
-    if (o.format == "tum" || o.format == "trajectory-csv") {
-      if (!single_topic(bag, o, "mmeloc/drone_location", filter, kind)) {
-        return app::ExitCode::kConfigError;
-      }
-      if (kind->trajectory_columns.empty()) {
-        std::fprintf(stderr, "mmeloc-recorder: export %s: %s is not a trajectory topic (use "
-                     "mmeloc/drone_location or mmeloc/ground_truth)\n", o.format.c_str(),
-                     kind->topic.c_str());
-        return app::ExitCode::kConfigError;
-      }
-      std::vector<rec::PoseStamped> poses;
-      if (o.format == "trajectory-csv") rec::write_csv_row(out, kind->trajectory_columns);
-      std::vector<std::uint8_t> bytes;
-      bag.for_each(filter, [&](const rec::TopicRecord&, const rec::MessageOut& m) {
-        bytes.assign(m.data.begin(), m.data.end());
-        if (o.format == "tum") {
-          if (auto p = kind->pose(bytes)) poses.push_back(*p);
-          else ++bad;
-        } else {
-          const auto row = kind->trajectory_row(bytes);
-          if (row.empty()) ++bad;
-          else rec::write_csv_row(out, row), ++rows;
-        }
-        return true;
-      });
+    std::vector<rec::PoseStamped> poses;
+    if (o.format == "trajectory-csv") rec::write_csv_row(out, kind->trajectory_columns);
+    std::vector<std::uint8_t> bytes;
+    bag.for_each(filter, [&](const rec::TopicRecord&, const rec::MessageOut& m) {
+      bytes.assign(m.data.begin(), m.data.end());
       if (o.format == "tum") {
-        rec::write_tum(out, poses);
-        rows = poses.size();
+        if (auto p = kind->pose(bytes)) poses.push_back(*p);
+        else ++bad;
+      } else {
+        const auto row = kind->trajectory_row(bytes);
+        if (row.empty()) ++bad;
+        else rec::write_csv_row(out, row), ++rows;
       }
-    } else if (o.format == "csv") {
-      // Any topic: delivery metadata and the Header every mmE-Loc type starts with.
-      filter.topics = o.topics;
-      filter.pads = o.pads;
-      rec::write_csv_row(out, {"topic", "pad", "receive_ns", "source_ns", "writer_seq", "bytes",
-                               "header.pad_id", "header.frame_id", "header.stamp_ns", "header.seq",
-                               "header.t_source_complete_ns", "header.t_driver_out_ns",
-                               "header.t_tracker_in_ns", "header.t_tracker_out_ns",
-                               "header.t_optimizer_in_ns", "header.t_optimizer_out_ns"});
-      bag.for_each(filter, [&](const rec::TopicRecord& t, const rec::MessageOut& m) {
-        const auto h = rec::decode_header(m.data);
-        if (!h) {
-          ++bad;
-          return true;
-        }
-        rec::write_csv_row(out, {t.name, t.pad, std::to_string(m.receive_ns),
-                                 std::to_string(m.source_ns), std::to_string(m.writer_seq),
-                                 std::to_string(m.data.size()), h->pad_id, h->frame_id,
-                                 std::to_string(h->stamp_ns), std::to_string(h->seq),
-                                 std::to_string(h->t_source_complete_ns),
-                                 std::to_string(h->t_driver_out_ns),
-                                 std::to_string(h->t_tracker_in_ns),
-                                 std::to_string(h->t_tracker_out_ns),
-                                 std::to_string(h->t_optimizer_in_ns),
-                                 std::to_string(h->t_optimizer_out_ns)});
-        ++rows;
-        return true;
-      });
-    } else {
-      std::fprintf(stderr, "mmeloc-recorder: export: unknown format '%s'\n", o.format.c_str());
-      return app::ExitCode::kConfigError;
+      return true;
+    });
+    if (o.format == "tum") {
+      rec::write_tum(out, poses);
+      rows = poses.size();
     }
     out.close();
     if (!out) {

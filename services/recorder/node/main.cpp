@@ -51,6 +51,10 @@ int main(int argc, char** argv) {
                        "SQLite page limit per file, pages of 64 KiB (simulates a small disk)")
         ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
     add_dds(record);
+    std::string security_dir;
+    record->add_option("--security-dir", security_dir,
+                       "DDS Security: folder of make-certs.sh's files (identity airport/recorder)")
+        ->check(CLI::ExistingDirectory);
 
     auto* info = cli.add_subcommand("info", "topics, types, counts, duration, rates, gaps");
     std::vector<std::string> info_files;
@@ -102,6 +106,7 @@ int main(int argc, char** argv) {
       if (!topics_override.empty()) ro.params.record.topics = topics_override;
       if (max_page_count > 0) ro.max_page_count = max_page_count;
       ro.dds = load_dds();
+      if (!security_dir.empty()) ro.dds.security_dir = security_dir;
       return node::run_record(ro, shutdown);
     }
     if (*info) return node::run_info(info_files);

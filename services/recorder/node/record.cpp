@@ -1,29 +1,24 @@
 // `mmeloc-recorder record`: every selected topic of the selected pads into a bag.
 //
-// DDS listener threads copy each serialised sample into a queue bounded in bytes; one writer thread
-// appends the queue to the open SQLite transaction and commits at least every commit_interval_ms.
-// A full queue (the disk cannot keep up) drops the sample, counts it per topic, writes the count
-// into the recording as a gap ("recorder_overflow") and turns the health to WARN; the recorder
-// never grows beyond the bound. A storage error (disk full) stops the recording cleanly: the file
-// keeps every message up to the last commit and the process exits 1 with one clear line.
+// DDS listener threads hand each serialised sample to the core's RecordPipeline (a queue bounded
+// in bytes; the sample's buffer is moved in, not copied, and a recycled one handed back); its
+// writer thread appends the queue to the open SQLite transaction and commits at least every
+// commit_interval_ms. A full queue (the disk cannot keep up) drops the sample, counts it per
+// topic, writes the count into the recording as a gap ("recorder_overflow") and turns the health
+// to WARN; the recorder never grows beyond the bound. A storage error (disk full) stops the
+// recording cleanly: the file keeps every message up to the last commit and the process exits 1
+// with one clear line.
 #include <spdlog/spdlog.h>
 
-#include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdio>
 #include <ctime>
-#include <deque>
-#include <map>
 #include <mutex>
-#include <thread>
 
 #include "commands.hpp"
 #include "mmeloc/dds/health_publisher.hpp"
 #include "mmeloc/dds/partition.hpp"
-#include "mmeloc/recorder/cdr_header.hpp"
-#include "mmeloc/recorder/gap_tracker.hpp"
+#include "mmeloc/recorder/record_pipeline.hpp"
 #include "mmeloc/recorder/split_writer.hpp"
 #include "topic_catalog.hpp"
 
@@ -34,23 +29,17 @@ namespace {
 namespace mdds = mmeloc::dds;
 namespace rec = mmeloc::recorder;
 
-struct Item {
-  std::size_t kind = 0;
-  std::string partition;
-  std::vector<std::uint8_t> bytes;
-  std::int64_t source_ns = 0, receive_ns = 0;
-  std::uint64_t writer_seq = 0;
-  std::string writer_guid;
-};
-
-std::string hex(const std::array<std::uint8_t, 16>& guid) {
-  static const char* digits = "0123456789abcdef";
-  std::string s;
-  for (auto b : guid) {
-    s += digits[b >> 4];
-    s += digits[b & 15];
+// The recorder serves the airport, whatever pad file names its domain: in discovery it is
+// "airport/<name>", and with DDS Security both its participants authenticate as the airport's
+// recorder (identity_airport_recorder.*, which may read every pad and publish only its health).
+mdds::ParticipantConfig airport_participant(const mdds::NodeDdsConfig& dds,
+                                            const std::string& name) {
+  mdds::ParticipantConfig p = dds.participant(name);
+  p.name = "airport/" + name;
+  if (p.security) {
+    p.security = mdds::SecurityFiles::in_directory(dds.security_dir, "airport", "recorder");
   }
-  return s;
+  return p;
 }
 
 /// The pad a partition names ("pad.A" -> "A"; "pad.*" -> "").
@@ -59,8 +48,14 @@ std::string pad_of_partition(const std::string& partition) {
   return p == "*" ? "" : p;
 }
 
-/// [B] backlog that wakes the writer before its commit timer (a quarter of the queue if smaller).
-constexpr std::uint64_t kWakeBytes = 4ull << 20;
+std::string utc_now() {
+  char created[32];
+  const std::time_t t = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  std::strftime(created, sizeof created, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return created;
+}
 
 class Recorder {
  public:
@@ -109,57 +104,71 @@ class Recorder {
     if (options_.max_page_count) split.bag.max_page_count = *options_.max_page_count;
     writer_ = std::make_unique<rec::SplitWriter>(split);
 
-    // The writer runs before the first reader exists, so nothing waits in the queue unwritten.
-    std::thread writer_thread([this] { write_loop(); });
-    struct Joiner {
-      Recorder* self;
-      std::thread& t;
-      ~Joiner() {
-        if (t.joinable()) {
-          {
-            std::lock_guard lock(self->mutex_);
-            self->stopping_ = true;
-          }
-          self->cv_.notify_all();
-          t.join();
-        }
-      }
-    } joiner{this, writer_thread};
-
-    mdds::Participant participant(options_.dds.participant("recorder"));
-    std::vector<std::pair<std::string, mdds::Reader<RawSample>>> readers;  // partition, reader
+    pipeline_ = std::make_unique<rec::RecordPipeline>(
+        *writer_,
+        rec::PipelineOptions{.commit_interval = std::chrono::milliseconds(rp.commit_interval_ms),
+                             .queue_max_bytes = rp.queue_max_bytes},
+        [this](rec::PipelineStatus s, const std::string& message) { on_status(s, message); });
+    std::vector<std::pair<std::size_t, std::size_t>> streams;  // (kind, partition) -> stream
     for (const auto& partition : partitions) {
       for (std::size_t k : kinds) {
-        readers.emplace_back(partition,
-                             cat[k].make_reader(participant, partition,
-                                                [this, k, partition](const RawSample& s,
-                                                                     const mdds::SampleMeta& m) {
-                                                  on_sample(k, partition, s, m);
-                                                }));
+        const TopicKind& kind = cat[k];
+        streams.emplace_back(k, pipeline_->add_stream({.name = kind.topic,
+                                                       .type_name = kind.type_name,
+                                                       .idl = kind.idl,
+                                                       .qos = kind.writer_profile,
+                                                       .pad = ""},
+                                                      pad_of_partition(partition)));
+      }
+    }
+    pipeline_->set_meta("created_utc", utc_now());
+    std::string pads;
+    for (const auto& p : rp.pads) pads += (pads.empty() ? "" : ",") + p;
+    pipeline_->set_meta("pads", pads);
+    pipeline_->set_meta("dds_domain", std::to_string(options_.dds.domain_id));
+    // The writer runs before the first reader exists, so nothing waits in the queue unwritten.
+    pipeline_->start();
+
+    mdds::Participant participant(airport_participant(options_.dds, "recorder"));
+    std::vector<std::pair<std::string, mdds::Reader<RawSample>>> readers;  // partition, reader
+    std::size_t next = 0;
+    for (const auto& partition : partitions) {
+      for (std::size_t k : kinds) {
+        const std::size_t stream = streams[next++].second;
+        readers.emplace_back(
+            partition, cat[k].make_reader(participant, partition,
+                                          [this, stream](const RawSample& s,
+                                                         const mdds::SampleMeta& m) {
+                                            pipeline_->push(stream, s.bytes,
+                                                            {.source_ns = m.source_timestamp_ns,
+                                                             .receive_ns = m.reception_timestamp_ns,
+                                                             .writer_seq = m.writer_sequence,
+                                                             .writer_guid = m.writer_guid});
+                                          }));
       }
     }
     // Health from its own participant: this one registers every type, ServiceHealth included, as
     // raw (serialised) samples, which a typed writer cannot share.
-    mdds::Participant health_participant(options_.dds.participant("recorder-health"));
+    mdds::Participant health_participant(airport_participant(options_.dds, "recorder-health"));
     mdds::HealthPublisher health(
         health_participant, {.service = "recorder", .pad_id = health_pad, .instance = "recorder"},
         mdds::pad_partition(health_pad));
-    health_ = &health;
+    {
+      std::lock_guard lock(health_mutex_);
+      health_ = &health;
+    }
     for (const auto& [partition, reader] : readers) health.add_input(reader);
-    health.set_queue_depth_source([this] {
-      std::lock_guard lock(mutex_);
-      return static_cast<std::uint32_t>(queue_.size());
-    });
-    health.add_counter("committed_messages", [this] { return committed_.load(); });
-    health.add_counter("overflow_dropped", [this] { return overflow_total_.load(); });
-    health.add_counter("queue_bytes", [this] {
-      std::lock_guard lock(mutex_);
-      return queue_bytes_;
-    });
-    health.add_counter("files_removed", [this] { return files_removed_.load(); });
+    health.set_queue_depth_source(
+        [this] { return static_cast<std::uint32_t>(pipeline_->counters().queue_depth); });
+    health.add_counter("committed_messages", [this] { return pipeline_->counters().committed; });
+    health.add_counter("overflow_dropped", [this] { return pipeline_->counters().dropped; });
+    health.add_counter("queue_bytes", [this] { return pipeline_->counters().queue_bytes; });
+    health.add_counter("files_removed", [this] { return pipeline_->counters().files_removed; });
 
     health.start();
-    health.set_status(msg::HEALTH_OK, "recording");
+    if (pipeline_->status() == rec::PipelineStatus::kRecording) {
+      health.set_status(msg::HEALTH_OK, "recording");
+    }
     spdlog::info("recorder: {} topics x {} partitions into {}", kinds.size(), partitions.size(),
                  options_.output);
 
@@ -170,221 +179,59 @@ class Recorder {
     }
 
     // Stop receiving, then let the writer drain the queue, commit and close.
-    std::vector<std::string> dds_losses;
+    std::string dds_losses;
     for (const auto& [partition, reader] : readers) {
       const auto c = reader.counters();
       if (c.lost + c.rejected > 0) {
-        dds_losses.push_back(reader.topic() + "@" + partition + ": lost " +
-                             std::to_string(c.lost) + ", rejected " + std::to_string(c.rejected));
+        dds_losses += reader.topic() + "@" + partition + ": lost " + std::to_string(c.lost) +
+                      ", rejected " + std::to_string(c.rejected) + "; ";
       }
     }
     readers.clear();
-    {
-      std::lock_guard lock(mutex_);
-      final_meta_["dds_losses"] = dds_losses.empty() ? "none" : "";
-      for (const auto& l : dds_losses) final_meta_["dds_losses"] += l + "; ";
-      stopping_ = true;
-    }
-    cv_.notify_all();
-    writer_thread.join();
-    health.set_status(failed_ ? msg::HEALTH_ERROR : msg::HEALTH_STOPPING,
-                      failed_ ? "storage failed" : "stopped");
+    pipeline_->set_meta("dds_losses", dds_losses.empty() ? "none" : dds_losses);
+    const bool ok = pipeline_->stop();
+    health.set_status(ok ? msg::HEALTH_STOPPING : msg::HEALTH_ERROR,
+                      ok ? "stopped" : "storage failed");
     health.stop();
-    health_ = nullptr;
+    {
+      std::lock_guard lock(health_mutex_);
+      health_ = nullptr;
+    }
 
+    const auto c = pipeline_->counters();
     std::printf("recorder: %llu messages committed in %zu file(s), %llu dropped (queue full), "
                 "%llu missing (sequence gaps)\n",
-                static_cast<unsigned long long>(committed_.load()), writer_->files().size(),
-                static_cast<unsigned long long>(overflow_total_.load()),
-                static_cast<unsigned long long>(missing_total_));
-    if (failed_) {
+                static_cast<unsigned long long>(c.committed), writer_->files().size(),
+                static_cast<unsigned long long>(c.dropped),
+                static_cast<unsigned long long>(c.missing));
+    if (!ok) {
       std::fprintf(stderr,
                    "mmeloc-recorder: %s; recording stopped, the file keeps the %llu messages "
                    "committed before\n",
-                   error_.c_str(), static_cast<unsigned long long>(committed_.load()));
+                   pipeline_->error().c_str(), static_cast<unsigned long long>(c.committed));
       return app::ExitCode::kRuntimeError;
     }
     return app::ExitCode::kOk;
   }
 
  private:
-  std::uint64_t wake_bytes() const {
-    return std::min(kWakeBytes, options_.params.record.queue_max_bytes / 4);
-  }
-
-  void on_sample(std::size_t kind, const std::string& partition, const RawSample& s,
-                 const mdds::SampleMeta& m) {
-    std::unique_lock lock(mutex_);
-    if (stopping_ || failed_) return;
-    if (queue_bytes_ + s.bytes.size() > options_.params.record.queue_max_bytes) {
-      const auto h = rec::decode_header(s.bytes);
-      ++overflow_[{kind, h ? h->pad_id : pad_of_partition(partition)}];
-      const auto n = ++overflow_total_;
-      lock.unlock();
-      if ((n & (n - 1)) == 0) {  // 1, 2, 4, 8, ...: logged, but not once per sample
-        spdlog::warn("recorder: the disk cannot keep up: {} samples dropped so far (queue full at "
-                     "{} B)", n, options_.params.record.queue_max_bytes);
-      }
-      if (health_ != nullptr) health_->set_status(msg::HEALTH_WARN, "disk cannot keep up: dropping");
-      return;
-    }
-    Item item;
-    item.kind = kind;
-    item.partition = partition;
-    item.bytes = s.bytes;
-    item.source_ns = m.source_timestamp_ns;
-    item.receive_ns = m.reception_timestamp_ns;
-    item.writer_seq = m.writer_sequence;
-    item.writer_guid = hex(m.writer_guid);
-    queue_bytes_ += item.bytes.size();
-    queue_.push_back(std::move(item));
-    // The writer wakes on its commit timer; waking it per sample costs a context switch per sample
-    // (most of the recorder's CPU at a full pad). Only a large backlog wakes it early.
-    const bool wake = queue_bytes_ >= wake_bytes();
-    lock.unlock();
-    if (wake) cv_.notify_one();
-  }
-
-  std::size_t topic_index(std::size_t kind, const std::string& pad) {
-    auto [it, inserted] = topics_.try_emplace({kind, pad}, 0);
-    if (inserted) {
-      const TopicKind& k = catalog()[kind];
-      it->second = writer_->add_topic(
-          {.name = k.topic, .type_name = k.type_name, .idl = k.idl, .qos = k.writer_profile,
-           .pad = pad});
-    }
-    return it->second;
-  }
-
-  void write_item(const Item& item) {
-    const auto h = rec::decode_header(item.bytes);
-    const std::string pad = h ? h->pad_id : pad_of_partition(item.partition);
-    const std::size_t topic = topic_index(item.kind, pad);
-    const rec::Gap gap = gaps_.observe(topic, item.writer_guid, item.writer_seq);
-    if (gap.missing > 0) {
-      writer_->add_gap(topic, {.writer_guid = item.writer_guid, .first_missing = gap.first_missing,
-                               .missing = gap.missing, .reason = "sequence_gap",
-                               .receive_ns = item.receive_ns});
-      missing_total_ += gap.missing;
-    }
-    writer_->write(topic, {.source_ns = item.source_ns, .receive_ns = item.receive_ns,
-                           .writer_seq = item.writer_seq, .data = item.bytes});
-  }
-
-  void write_overflow(const std::map<std::pair<std::size_t, std::string>, std::uint64_t>& overflow) {
-    const std::int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                 std::chrono::system_clock::now().time_since_epoch())
-                                 .count();
-    for (const auto& [key, n] : overflow) {
-      rec::GapRecord gap;
-      gap.missing = n;
-      gap.reason = "recorder_overflow";
-      gap.receive_ns = now;
-      writer_->add_gap(topic_index(key.first, key.second), gap);
-    }
-  }
-
-  void write_loop() {
-    const auto interval = std::chrono::milliseconds(options_.params.record.commit_interval_ms);
-    auto next_commit = std::chrono::steady_clock::now() + interval;
-    std::deque<Item> batch;
-    try {
-      {
-        char created[32];
-        const std::time_t t = std::time(nullptr);
-        std::tm utc{};
-        gmtime_r(&t, &utc);
-        std::strftime(created, sizeof created, "%Y-%m-%dT%H:%M:%SZ", &utc);
-        writer_->set_meta("created_utc", created);
-        std::string pads;
-        for (const auto& p : options_.params.record.pads) pads += (pads.empty() ? "" : ",") + p;
-        writer_->set_meta("pads", pads);
-        writer_->set_meta("dds_domain", std::to_string(options_.dds.domain_id));
-      }
-      for (;;) {
-        bool stop = false;
-        std::map<std::pair<std::size_t, std::string>, std::uint64_t> overflow;
-        {
-          std::unique_lock lock(mutex_);
-          cv_.wait_until(lock, next_commit, [&] { return queue_bytes_ >= wake_bytes() || stopping_; });
-          batch.swap(queue_);
-          queue_bytes_ = 0;
-          overflow.swap(overflow_);
-          stop = stopping_;
-        }
-        for (const Item& item : batch) {
-          write_item(item);
-          // A long backlog is committed as it goes, never later than the interval.
-          if (const auto now = std::chrono::steady_clock::now(); now >= next_commit) {
-            writer_->commit();
-            committed_.store(writer_->committed_messages());
-            next_commit = now + interval;
-          }
-        }
-        batch.clear();
-        write_overflow(overflow);
-        const auto now = std::chrono::steady_clock::now();
-        if (now >= next_commit || stop) {
-          if (stop) {
-            std::lock_guard lock(mutex_);
-            for (const auto& [k, v] : final_meta_) writer_->set_meta(k, v);
-          }
-          writer_->commit();
-          committed_.store(writer_->committed_messages());
-          files_removed_.store(writer_->files_removed());
-          next_commit = now + interval;
-        }
-        if (stop) {
-          std::lock_guard lock(mutex_);
-          if (queue_.empty()) break;
-        }
-      }
-      writer_->close();
-      committed_.store(writer_->committed_messages());
-    } catch (const std::exception& e) {
-      {
-        std::lock_guard lock(mutex_);
-        failed_ = true;
-        error_ = e.what();
-        const auto* bag_error = dynamic_cast<const rec::BagError*>(&e);
-        if (bag_error != nullptr && bag_error->disk_full()) error_ = "disk full: " + error_;
-        queue_.clear();
-        queue_bytes_ = 0;
-      }
-      spdlog::error("recorder: {}", error_);
-      if (health_ != nullptr) health_->set_status(msg::HEALTH_ERROR, "storage failed");
-      try {
-        writer_->close();
-      } catch (const std::exception& e2) {
-        spdlog::error("recorder: closing after the error: {}", e2.what());
-      }
-      shutdown_.request();
+  void on_status(rec::PipelineStatus s, const std::string& message) {
+    std::lock_guard lock(health_mutex_);
+    if (s == rec::PipelineStatus::kFailed) shutdown_.request();
+    if (health_ == nullptr) return;
+    switch (s) {
+      case rec::PipelineStatus::kRecording: health_->set_status(msg::HEALTH_OK, message); break;
+      case rec::PipelineStatus::kDropping: health_->set_status(msg::HEALTH_WARN, message); break;
+      case rec::PipelineStatus::kFailed: health_->set_status(msg::HEALTH_ERROR, message); break;
     }
   }
 
   const RecordOptions& options_;
   mdds::ShutdownSignal& shutdown_;
   std::unique_ptr<rec::SplitWriter> writer_;
+  std::unique_ptr<rec::RecordPipeline> pipeline_;
+  std::mutex health_mutex_;  // guards health_
   mdds::HealthPublisher* health_ = nullptr;
-
-  std::mutex mutex_;  // guards the queue, overflow_, stopping_, failed_, error_, final_meta_
-  std::condition_variable cv_;
-  std::deque<Item> queue_;
-  std::uint64_t queue_bytes_ = 0;
-  std::map<std::pair<std::size_t, std::string>, std::uint64_t> overflow_;
-  bool stopping_ = false;
-  bool failed_ = false;
-  std::string error_;
-  std::map<std::string, std::string> final_meta_;
-
-  // Writer thread only.
-  std::map<std::pair<std::size_t, std::string>, std::size_t> topics_;
-  rec::GapTracker gaps_;
-  std::uint64_t missing_total_ = 0;
-
-  std::atomic<std::uint64_t> committed_{0};
-  std::atomic<std::uint64_t> overflow_total_{0};
-  std::atomic<std::uint64_t> files_removed_{0};
 };
 
 }  // namespace

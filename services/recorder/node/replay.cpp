@@ -12,7 +12,7 @@
 #include "commands.hpp"
 #include "mmeloc/app/pacer.hpp"
 #include "mmeloc/dds/partition.hpp"
-#include "mmeloc/recorder/bag.hpp"
+#include "mmeloc/recorder/recording.hpp"
 #include "topic_catalog.hpp"
 
 namespace mmeloc::recorder_node {
@@ -36,14 +36,23 @@ app::ExitCode run_replay(const ReplayOptions& o, mdds::ShutdownSignal& shutdown)
                  o.remap_pad.c_str());
     return app::ExitCode::kConfigError;
   }
-  // Every file is checked before anything is published.
-  std::vector<std::unique_ptr<rec::BagReader>> bags;
+  // Every file is checked before anything is published. A split recording (numbered files, given
+  // by its first file, directory or base name) is one recording, played file after file.
+  std::vector<std::unique_ptr<rec::Recording>> bags;
   try {
-    for (const auto& f : o.files) bags.push_back(std::make_unique<rec::BagReader>(f));
+    for (const auto& f : o.files) bags.push_back(std::make_unique<rec::Recording>(f));
   } catch (const rec::BagFormatError& e) {
     std::fprintf(stderr, "mmeloc-recorder: %s\n", e.what());
     return app::ExitCode::kInputError;
   }
+  for (const auto& bag : bags) {
+    std::fputs(bag->describe().c_str(), stdout);
+    for (const auto& f : bag->files().missing_files) {
+      std::fprintf(stderr, "mmeloc-recorder: warning: %s is missing from the split recording: "
+                   "its messages are not replayed\n", f.c_str());
+    }
+  }
+  std::fflush(stdout);
 
   mdds::Participant participant(o.dds.participant("recorder-replay"));
   struct Out {

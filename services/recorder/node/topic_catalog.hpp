@@ -17,7 +17,10 @@ namespace mmeloc::recorder_node {
 
 /// One serialised sample: the CDR payload with its 4-byte encapsulation header.
 struct RawSample {
-  std::vector<std::uint8_t> bytes;
+  /// `mutable`: a reader's callback is handed its (reused) sample as const, and the recorder moves
+  /// the buffer out into its queue, leaving a recycled one with capacity in its place; the type
+  /// support refills it with the next sample. One copy and no allocation per sample.
+  mutable std::vector<std::uint8_t> bytes;
 };
 
 struct TopicKind {

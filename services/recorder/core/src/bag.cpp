@@ -111,6 +111,10 @@ BagWriter::BagWriter(const std::filesystem::path& path, const BagOptions& option
       exec(db_, ("PRAGMA page_size=" + std::to_string(options.page_size) + ";").c_str(), path_);
     }
     exec(db_, "PRAGMA journal_mode=WAL;", path_);
+    if (options.cache_bytes > 0) {
+      exec(db_, ("PRAGMA cache_size=-" + std::to_string(options.cache_bytes / 1024) + ";").c_str(),
+           path_);
+    }
     // Checkpoint the WAL back into the file every ~16 MiB (SQLite's default is 1000 pages).
     const int page = options.page_size > 0 ? options.page_size : 4096;
     exec(db_, ("PRAGMA wal_autocheckpoint=" + std::to_string(std::max(16, (16 << 20) / page)) + ";").c_str(),

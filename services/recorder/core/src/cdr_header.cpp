@@ -62,4 +62,17 @@ std::optional<HeaderFields> decode_header(std::span<const std::uint8_t> cdr) {
   return h;
 }
 
+std::optional<std::string_view> decode_pad_id(std::span<const std::uint8_t> cdr) {
+  // Encapsulation (4 bytes), then the uint32 length of pad_id (NUL included) and its characters.
+  if (cdr.size() < 8 || cdr[0] != 0 || cdr[1] > 1) return std::nullopt;
+  const bool little = cdr[1] == 1;
+  const std::uint32_t length =
+      little ? static_cast<std::uint32_t>(cdr[4] | cdr[5] << 8 | cdr[6] << 16 | cdr[7] << 24)
+             : static_cast<std::uint32_t>(cdr[7] | cdr[6] << 8 | cdr[5] << 16 | cdr[4] << 24);
+  if (length == 0 || length - 1 > 16 || 8 + static_cast<std::size_t>(length) > cdr.size()) {
+    return std::nullopt;
+  }
+  return std::string_view(reinterpret_cast<const char*>(cdr.data() + 8), length - 1);
+}
+
 }  // namespace mmeloc::recorder

@@ -108,6 +108,9 @@ struct BagOptions {
   /// pages keep an event packet in one or two pages instead of a chain of overflow pages: 64 KiB
   /// halves the CPU per recorded second of a full pad (bench/recorder).
   int page_size = 65536;
+  /// [B] SQLite page cache of the writer; 0 = SQLite's default (2 MB). Measured (bench/recorder):
+  /// a larger cache costs more CPU per recorded second (4 MiB +20 %, 16 MiB +130 %), not less.
+  std::int64_t cache_bytes = 0;
 };
 
 /// Writes one recording file. Not thread-safe: one writer thread owns it.

@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 
 namespace mmeloc::recorder {
 
@@ -27,5 +28,8 @@ struct HeaderFields {
 /// plain CDR alignment relative to the end of the encapsulation header). nullopt when the payload
 /// is too short or malformed.
 std::optional<HeaderFields> decode_header(std::span<const std::uint8_t> cdr);
+
+/// Only Header.pad_id, as a view into `cdr` (no allocation; the recorder does this per sample).
+std::optional<std::string_view> decode_pad_id(std::span<const std::uint8_t> cdr);
 
 }  // namespace mmeloc::recorder
