@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  libeigen3-dev libceres-dev libopencv-core-dev libopencv-imgproc-dev
+  libeigen3-dev libceres-dev libopencv-core-dev libopencv-imgproc-dev libpng-dev
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev libfftw3-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev

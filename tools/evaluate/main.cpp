@@ -1,0 +1,204 @@
+// mmeloc-evaluate: the in-process evaluation (issue 8). `run` evaluates methods on one scenario
+// and prints a table (optionally JSON); `suite` runs every scenario of a folder with every method
+// and writes docs/results.md, its JSON and its plots.
+#include "mmeloc/app/main.hpp"
+
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#ifdef MMELOC_EVALUATE_PLOTS
+#include "mmeloc/evaluate/plots.hpp"
+#endif
+#include "mmeloc/evaluate/report.hpp"
+#include "mmeloc/evaluate/results_json.hpp"
+#include "mmeloc/evaluate/run.hpp"
+
+using namespace mmeloc;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A scenario given by name ("indoor_default") is the shipped file of that name.
+std::string scenario_path(const std::string& s) {
+  if (s.find('/') != std::string::npos || s.ends_with(".yaml")) return s;
+  return "config/scenarios/" + s + ".yaml";
+}
+
+void write_text(const std::string& file, const std::string& text) {
+  if (const fs::path parent = fs::path(file).parent_path(); !parent.empty()) {
+    fs::create_directories(parent);
+  }
+  std::ofstream out(file);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + file);
+}
+
+std::string command_line(int argc, char** argv) {
+  std::string s = "mmeloc-evaluate";
+  for (int i = 1; i < argc; ++i) s += std::string(" ") + argv[i];
+  return s;
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M", &tm);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return app::run_main("mmeloc-evaluate", [&] {
+    CLI::App cli{"Evaluate mmE-Loc and the baselines in one process on simulated scenarios"};
+    cli.require_subcommand(1);
+    std::string root = ".";
+    cli.add_option("--root", root, "repository root (configurations are relative to it)");
+
+    evaluate::RunOptions ro;
+    std::string scenario = "indoor_default", methods_csv = "mmeloc", json_file;
+    bool no_cct = false;
+    CLI::App* run = cli.add_subcommand("run", "evaluate methods on one scenario");
+    run->add_option("--scenario", scenario, "scenario file or shipped scenario name");
+    run->add_option("--method,--methods", methods_csv,
+                    "comma-separated methods (mmeloc, mmeloc-fixed, batch-graph, ekf, cct-only, "
+                    "event-mono, radar-only) or all");
+    run->add_option("--seconds", ro.seconds, "simulated span [s]")->check(CLI::PositiveNumber);
+    run->add_option("--start", ro.start_s, "scenario time of the first slice [s]")
+        ->check(CLI::NonNegativeNumber);
+    run->add_option("--in-view", ro.in_view_margin_px,
+                    "start where the drone's true centre stays this many px inside the image "
+                    "for the whole span [px]");
+    run->add_option("--seed", ro.seed, "world and sensor seed (-1: the configurations')");
+    run->add_option("--json", json_file, "write the results as JSON here");
+    run->add_flag("--no-cct-stats", no_cct, "skip CCT's recall/precision pass");
+
+    std::string scenarios_dir = "config/scenarios", out_md = "docs/results.md", suite_json,
+                plots_dir, suite_methods = "all";
+    evaluate::RunOptions so;
+    CLI::App* suite = cli.add_subcommand("suite", "every scenario x every method, written up");
+    suite->add_option("--scenarios-dir", scenarios_dir, "folder of scenario files");
+    suite->add_option("--seconds", so.seconds, "simulated span per scenario [s]")
+        ->check(CLI::PositiveNumber);
+    suite->add_option("--start", so.start_s, "scenario time of the first slice [s]")
+        ->check(CLI::NonNegativeNumber);
+    suite->add_option("--in-view", so.in_view_margin_px,
+                      "per scenario, start where the drone's true centre stays this many px "
+                      "inside the image for the whole span [px]");
+    suite->add_option("--seed", so.seed, "world and sensor seed (-1: the configurations')");
+    suite->add_option("--methods", suite_methods, "comma-separated methods, or all");
+    suite->add_option("--out", out_md, "markdown report");
+    suite->add_option("--json", suite_json, "write every run's results as JSON here");
+#ifdef MMELOC_EVALUATE_PLOTS
+    suite->add_option("--plots", plots_dir, "folder for the PNG plots");
+#endif
+    try {
+      cli.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return static_cast<app::ExitCode>(cli.exit(e) == 0 ? 0 : 2);
+    }
+
+    try {
+      ro.methods = evaluate::parse_methods(methods_csv);
+      so.methods = evaluate::parse_methods(suite_methods);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "mmeloc-evaluate: %s\n", e.what());
+      return app::ExitCode::kConfigError;
+    }
+
+    if (*run) {
+      ro.scenario_file = scenario_path(scenario);
+      ro.root_dir = root;
+      ro.cct_stats = !no_cct;
+      const evaluate::RunResult r = evaluate::run(ro);
+      std::fputs(evaluate::format_table(r).c_str(), stdout);
+      if (!json_file.empty()) {
+        write_text(json_file, evaluate::results_json({r}).dump(2) + "\n");
+        std::printf("wrote %s\n", json_file.c_str());
+      }
+      return app::ExitCode::kOk;
+    }
+
+    // Suite.
+    std::vector<std::string> files;
+    const fs::path dir = fs::path(root) / scenarios_dir;
+    if (!fs::is_directory(dir)) {
+      std::fprintf(stderr, "mmeloc-evaluate: no scenario folder %s\n", dir.c_str());
+      return app::ExitCode::kConfigError;
+    }
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.is_regular_file() && e.path().extension() == ".yaml") {
+        files.push_back((fs::path(scenarios_dir) / e.path().filename()).string());
+      }
+    }
+    std::sort(files.begin(), files.end());
+    std::vector<evaluate::RunResult> runs;
+    for (const auto& f : files) {
+      evaluate::RunOptions o = so;
+      o.scenario_file = f;
+      o.root_dir = root;
+      std::printf("== %s\n", f.c_str());
+      std::fflush(stdout);
+      runs.push_back(evaluate::run(o));
+      std::fputs(evaluate::format_table(runs.back()).c_str(), stdout);
+      std::fflush(stdout);
+    }
+
+    evaluate::ReportSettings rs;
+    rs.command = command_line(argc, argv);
+    rs.seconds = so.seconds;
+    rs.start_s = so.start_s;
+    rs.in_view_margin_px = so.in_view_margin_px;
+    rs.seed = so.seed;
+    rs.date_utc = utc_now();
+    if (std::ifstream load("/proc/loadavg"); load) {
+      double l1 = 0, l5 = 0, l15 = 0;
+      if (load >> l1 >> l5 >> l15)
+        rs.load_average = fmt::format("{:.1f} / {:.1f} / {:.1f}", l1, l5, l15);
+    }
+#ifdef MMELOC_EVALUATE_PLOTS
+    if (!plots_dir.empty()) {
+      fs::create_directories(plots_dir);
+      const fs::path md_dir = fs::absolute(fs::path(out_md)).parent_path();
+      auto rel = [&](const std::string& name) {
+        return fs::relative(fs::absolute(fs::path(plots_dir) / name), md_dir).string();
+      };
+      auto path = [&](const std::string& name) { return (fs::path(plots_dir) / name).string(); };
+      const auto indoor = std::find_if(
+          runs.begin(), runs.end(), [](const auto& r) { return r.scenario == "indoor_default"; });
+      if (indoor != runs.end()) {
+        evaluate::plot_error_cdf(*indoor, path("indoor_default_error_cdf.png"));
+        rs.plots.emplace_back(rel("indoor_default_error_cdf.png"),
+                              "3D error CDF per method, indoor default (simulator)");
+        if (indoor->find("mmeloc") != nullptr) {
+          evaluate::plot_trajectory(*indoor, "mmeloc", path("indoor_default_trajectory.png"));
+          rs.plots.emplace_back(rel("indoor_default_trajectory.png"),
+                                "mmE-Loc against the ground truth, top and side view, indoor "
+                                "default (simulator)");
+        }
+        evaluate::plot_latency_cdf(*indoor, path("indoor_default_latency_cdf.png"));
+        rs.plots.emplace_back(rel("indoor_default_latency_cdf.png"),
+                              "processing latency per output, indoor default (in-process)");
+      }
+      evaluate::plot_error_vs_distance(runs, path("error_vs_distance.png"));
+      rs.plots.emplace_back(rel("error_vs_distance.png"),
+                            "mean 3D error against distance, all scenarios pooled (simulator)");
+    }
+#endif
+    write_text(out_md, evaluate::results_markdown(runs, rs));
+    std::printf("wrote %s\n", out_md.c_str());
+    if (!suite_json.empty()) {
+      write_text(suite_json, evaluate::results_json(runs).dump(2) + "\n");
+      std::printf("wrote %s\n", suite_json.c_str());
+    }
+    return app::ExitCode::kOk;
+  });
+}
