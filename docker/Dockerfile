@@ -25,6 +25,8 @@ RUN cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
              services/tracker/node/mmeloc-tracker \
              services/optimizer/node/mmeloc-optimizer \
              services/recorder/node/mmeloc-recorder \
+             services/flight-link/node/mmeloc-flight-link \
+             services/flight-link/node/mmeloc-flight-link-sim-fc \
              tools/world-sim/mmeloc-world-sim \
              tools/launcher/mmeloc-launch \
              tools/topic-monitor/mmeloc-topic \
@@ -58,7 +60,8 @@ WORKDIR /opt/mmeloc
 USER 10001:10001
 # The service's own health: its last ServiceHealth (transient local, so a fresh reader gets it)
 # must say OK or WARN and be recent. MMELOC_HEALTH_INSTANCE ("A/tracker") is set per container;
-# empty for programs that publish no health (the discovery server).
+# empty for programs that publish no health (the discovery server). In the secure profile
+# MMELOC_SECURITY_DIR is set too and mmeloc-topic reads the health as "airport/monitor".
 HEALTHCHECK --interval=30s --timeout=15s --start-period=30s --retries=3 \
   CMD [ -z "$MMELOC_HEALTH_INSTANCE" ] || mmeloc-topic status --once --wait 5 \
       --domain "${MMELOC_DOMAIN:-0}" --require "$MMELOC_HEALTH_INSTANCE"

@@ -30,7 +30,7 @@ trap cleanup EXIT INT TERM
 expect=(mmeloc/events mmeloc/radar mmeloc/imu mmeloc/ground_truth mmeloc/object_tracks
         mmeloc/health)
 
-listen=$(awk -v d="$duration" 'BEGIN { print d + 6 }')
+listen=$(awk -v d="$duration" 'BEGIN { print d + 10 }')  # + the launcher's 4 s sim start delay
 "$bin/tools/topic-summary/mmeloc-topic-summary" --pad A --duration "$listen" --expect "${expect[@]}" &
 summary_pid=$!
 pids+=("$summary_pid")

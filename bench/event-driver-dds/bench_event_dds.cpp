@@ -73,6 +73,9 @@ struct Options {
   std::string writer_profile{mdds::profiles::kSensorStreamLarge};
   std::string reader_profile{mdds::profiles::kSensorStreamLarge};
   int domain = -1;
+  // DDS Security (make-certs.sh's folder): publisher as "A/event-driver", subscriber as
+  // "A/tracker", in pad A's partition (their permissions); the cost of security on this stream.
+  std::string security_dir;
   std::string partition;
   int runs = 3;
   int load_threads = 0;
@@ -160,10 +163,17 @@ class Child {
 
 mdds::ParticipantConfig participant_config(const Options& o, const std::string& name) {
   if (!o.extra_qos.empty()) mdds::Participant::load_profiles(o.extra_qos);
-  return {.qos_file = o.qos_file,
-          .profile = o.participant_profile,
-          .domain_id = o.domain,
-          .name = name};
+  mdds::ParticipantConfig c{.qos_file = o.qos_file,
+                            .profile = o.participant_profile,
+                            .domain_id = o.domain,
+                            .name = name,
+                            .security = std::nullopt};
+  if (!o.security_dir.empty()) {
+    const bool publisher = name == "bench/publisher";
+    c.security = mdds::SecurityFiles::in_directory(o.security_dir, "A",
+                                                   publisher ? "event-driver" : "tracker");
+  }
+  return c;
 }
 
 // ---------------------------------------------------------------------------------- subscriber
@@ -369,13 +379,15 @@ std::vector<std::string> child_args(const Options& o, const std::string& role,
                                 "--load-threads",
                                 std::to_string(o.load_threads)};
   if (!o.extra_qos.empty()) a.insert(a.end(), {"--extra-qos", o.extra_qos});
+  if (!o.security_dir.empty()) a.insert(a.end(), {"--security-dir", o.security_dir});
   return a;
 }
 
 RunResult run_once(const Options& o, mdds::Participant& participant,
                    std::vector<msg::EventPacket>& packets, int run) {
   RunResult r;
-  const std::string pad = "bench" + std::to_string(run);
+  // A fresh partition per run; with security the one the identities may use.
+  const std::string pad = o.security_dir.empty() ? "bench" + std::to_string(run) : "A";
   const std::string partition = mdds::pad_partition(pad);
   Child subscriber(child_args(o, "subscriber", partition), true);
   auto writer = participant.make_writer<msg::EventPacketPubSubType>(mdds::topics::kEvents,
@@ -550,6 +562,9 @@ int main(int argc, char** argv) {
   cli.add_option("--runs", o.runs, "runs, each with a fresh subscriber")->check(CLI::Range(1, 100));
   cli.add_option("--load-threads", o.load_threads, "spinning threads in a load process");
   cli.add_option("--stall-ms", o.stall_ms, "[ms] stop the subscriber (SIGSTOP) this long mid-run");
+  cli.add_option("--security-dir", o.security_dir,
+                 "DDS Security with make-certs.sh's folder (identities A/event-driver, A/tracker)")
+      ->check(CLI::ExistingDirectory);
   cli.add_option("--drain", o.drain_s, "[s] at most, waiting for acknowledgements at the end");
   try {
     cli.parse(argc, argv);

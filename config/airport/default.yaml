@@ -24,7 +24,11 @@ pad_defaults:
   services:
     - {name: tracker}
     - {name: optimizer}
-    - {name: world-sim, extra_args: ["--duration", "${duration}", "--wait-subscribers", "1"]}
+    # The drone's flight controller, simulated (a PX4 flying the scenario's drone): its IMU
+    # reaches the optimizer through flight-link, every location goes back as LANDING_TARGET.
+    - {name: flight-link, config: config/flight-link/flight_link_sim.yaml}
+    - {name: flight-link-sim-fc, extra_args: ["--duration", "${duration}"]}
+    - {name: world-sim, extra_args: ["--duration", "${duration}", "--wait-subscribers", "1", "--no-imu"]}
     - {name: radar-driver, extra_args: ["--duration", "${duration}", "--wait-subscribers", "2"]}
     - {name: event-driver, extra_args: ["--duration", "${duration}", "--wait-subscribers", "2"]}
 pads:

@@ -55,7 +55,10 @@ radar:
   range_tolerance_m: 0.15     # [m] |(x, y, z)| must agree with the reported range
   # Scans (200 Hz, slower over UART) serve the event slices within this time of their stamp.
   max_age_ms: 25.0        # [ms]
-  history_scans: 8        # [scans] recent scans searched for the one nearest a slice
+  # Recent scans searched for the one nearest a slice's stamp. 1 s at 200 Hz: the event stream
+  # may arrive later than the radar's (a camera driver or simulator behind real time, another
+  # host); a slice is still paired by its stamp with the scan of its time, not the newest one.
+  history_scans: 200      # [scans]
   timeout_ms: 200.0       # [ms] no scan for this long: radar silent, events-only tracking
 
 alignment:

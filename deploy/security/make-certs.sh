@@ -11,7 +11,8 @@
 #   permissions_<pad>_<service>.xml/.p7s
 #                        each service publishes only the topics it owns and subscribes only to the
 #                        ones it needs, in its own pad's partition (pad.<id>); the recorder and the
-#                        monitor read every pad (pad.*) and publish only their own health.
+#                        monitor read every pad (pad.*) and publish only their own health
+#                        (in pad.airport, or the one pad's partition they serve).
 #
 # Usage: make-certs.sh --out DIR [--pads "A B"] [--days N] [--domain-max N]
 #                      [--sensor-protection NONE|SIGN|ENCRYPT] [--estimate-protection SIGN|ENCRYPT]
@@ -190,6 +191,7 @@ for pad in $pads; do
 done
 for s in $airport_services; do  # airport-wide: identity "airport/<service>", reads every pad
   make_identity airport "$s"
-  permissions airport "$s" "pad.airport" "pad.*"
+  # Publishes only its health: as pad "airport", or as the one pad it serves (recorder --pads A).
+  permissions airport "$s" "pad.*" "pad.*"
 done
 echo "make-certs.sh: wrote $(ls identity_*_*.pem | wc -l) identities for pads '$pads' + airport in $PWD"

@@ -6,12 +6,14 @@
 //   mmeloc-launch print config/airport/demo.yaml          # the commands, without running them
 //   mmeloc-launch compose config/airport/demo.yaml -o deploy/docker-compose.yml
 #include "mmeloc/app/main.hpp"
+#include "mmeloc/app/pacer.hpp"
 #include "mmeloc/launcher/airport.hpp"
 #include "mmeloc/launcher/supervisor.hpp"
 
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
     std::string build_dir = own_build_dir().string();
     std::string log_dir;
     double duration_s = 0.0;
+    double sim_start_delay_s = 4.0;
     std::string output;
     std::string config_dir = "../config";
 
@@ -60,6 +63,9 @@ int main(int argc, char** argv) {
     add_common(run);
     run->add_option("--build-dir", build_dir, "build tree with the service programs");
     run->add_option("--log-dir", log_dir, "keep each service's log here (overrides log_dir)");
+    run->add_option("--sim-start-delay", sim_start_delay_s,
+                    "[s] simulated sources start scenario time 0 this long after the launch")
+        ->check(CLI::Range(0.0, 600.0));
     run->add_option("--duration", duration_s, "stop everything after S seconds (0 = until signalled)")
         ->check(CLI::Range(0.0, 1e7));
     CLI::App* print = cli.add_subcommand("print", "print the commands and environment, run nothing");
@@ -121,11 +127,30 @@ int main(int argc, char** argv) {
       }
       return ExitCode::kOk;
     }
+    // The secure profile refuses to start anything without every instance's certificates (each
+    // service would also refuse on its own, one restart loop at a time).
+    if (const auto missing = launcher::missing_security_files(airport, services); !missing.empty()) {
+      std::fprintf(stderr,
+                   "mmeloc-launch: %s: security.dir '%s' lacks %zu file(s) the secure profile "
+                   "needs, first %s (make them with: bash deploy/security/make-certs.sh --out %s "
+                   "--pads '<the pads>')\n",
+                   description.c_str(), airport.security_dir.c_str(), missing.size(),
+                   missing.front().c_str(), airport.security_dir.c_str());
+      for (const auto& m : missing) std::fprintf(stderr, "  missing: %s\n", m.c_str());
+      return ExitCode::kConfigError;
+    }
     launcher::SupervisorOptions options;
     options.build_dir = build_dir;
     options.log_dir = log_dir.empty() ? airport.log_dir : log_dir;
     options.duration_s = duration_s;
     options.env = airport.environment();
+    // One pad clock for the simulated sources: scenario time 0 is due `sim_start_delay_s` from
+    // now for all of them (app::kSimEpochVariable), whenever each has started and matched.
+    const auto epoch_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                              std::chrono::system_clock::now().time_since_epoch())
+                              .count() +
+                          static_cast<std::int64_t>(sim_start_delay_s * 1e9);
+    options.env[mmeloc::app::kSimEpochVariable] = std::to_string(epoch_ns);
     return static_cast<ExitCode>(launcher::supervise(services, options));
   });
 }

@@ -50,12 +50,13 @@ struct Common {
   std::string qos_file = mdds::shipped_qos_file().string();
   std::string profile{mdds::profiles::kParticipant};
   double duration_s = 0.0;  // 0 = until signalled
+  std::string security_dir;  // secure profile (tap::monitor_participant)
 
   std::string partition() const {
     return pad == "*" ? std::string(mdds::kAllPadsPartition) : mdds::pad_partition(pad);
   }
   mdds::ParticipantConfig participant() const {
-    return {.qos_file = qos_file, .profile = profile, .domain_id = domain, .name = "topic-monitor"};
+    return tap::monitor_participant(qos_file, profile, domain, security_dir);
   }
 };
 
@@ -421,6 +422,9 @@ int main(int argc, char** argv) {
       sub->add_option("--domain", c.domain, "DDS domain id")->check(CLI::Range(0, 232));
       sub->add_option("--qos-file", c.qos_file, "Fast DDS XML profiles")->check(CLI::ExistingFile);
       sub->add_option("--participant-profile", c.profile, "participant profile name");
+      sub->add_option("--security-dir", c.security_dir,
+                      "DDS Security: folder of make-certs.sh's files (default $MMELOC_SECURITY_DIR)")
+          ->check(CLI::ExistingDirectory);
     };
     double wait_s = 3.0;
     bool verbose = false;

@@ -91,12 +91,16 @@ int main(int argc, char** argv) {
     std::string qos_file = mdds::shipped_qos_file().string();
     std::string profile{mdds::profiles::kParticipant};
     std::vector<std::string> expect;
+    std::string security_dir;
     cli.add_option("--pad", pad, "pad id, or '*' for every pad");
     cli.add_option("--duration", duration_s, "seconds to listen")->check(CLI::Range(0.1, 86400.0));
     cli.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
     cli.add_option("--qos-file", qos_file, "Fast DDS XML profiles")->check(CLI::ExistingFile);
     cli.add_option("--participant-profile", profile, "participant profile name");
     cli.add_option("--expect", expect, "topics that must receive samples (exit 1 otherwise)");
+    cli.add_option("--security-dir", security_dir,
+                   "DDS Security: folder of make-certs.sh's files (default $MMELOC_SECURITY_DIR)")
+        ->check(CLI::ExistingDirectory);
     try {
       cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -110,8 +114,8 @@ int main(int argc, char** argv) {
       return ExitCode::kConfigError;
     }
 
-    mdds::Participant participant({.qos_file = qos_file, .profile = profile, .domain_id = domain,
-                                   .name = "topic-summary"});
+    mdds::Participant participant(
+        mmeloc::topic_tap::monitor_participant(qos_file, profile, domain, security_dir));
     Summary summary;
     // Every mmE-Loc topic, each with the reader profile that matches its writers.
     mmeloc::topic_tap::Tap tap(participant, partition, {},

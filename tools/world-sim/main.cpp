@@ -35,11 +35,14 @@ int main(int argc, char** argv) {
     double duration_override = -1.0;
     mdds::NodeDdsOverrides overrides;
     int wait_subscribers = 0;
+    bool no_imu = false;
     cli.add_option("--config", config_file, "service YAML");
     cli.add_option("--scenario", scenario_override, "scenario YAML (overrides the config)");
     cli.add_option("--duration", duration_override, "seconds of scenario time to publish");
     cli.add_option("--pacing", pacing_override, "realtime | fast | <rate>");
     mdds::add_node_dds_options(cli, overrides);
+    cli.add_flag("--no-imu", no_imu,
+                 "ground truth only: the IMU comes from the flight controller (flight-link)");
     cli.add_option("--wait-subscribers", wait_subscribers,
                    "wait (10 s at most) until this many readers match the ground-truth topic, so "
                    "that a recorder started just before misses nothing");
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
     if (!scenario_override.empty()) p.scenario_file = scenario_override;
     if (duration_override >= 0) p.duration_s = duration_override;
     if (!pacing_override.empty()) p.pacing = app::pacing_from_string(pacing_override);
+    if (no_imu) p.publish_imu = false;
     overrides.apply(p.dds);
 
     const scenario::ScenarioConfig scenario = scenario::load_scenario(p.scenario_file);
@@ -87,7 +91,7 @@ int main(int argc, char** argv) {
     scenario::ImuSample next_imu = imu.next();
     std::int64_t next_gt_ns = 0;
     std::uint64_t gt_seq = 0, imu_seq = 0;
-    app::Pacer pacer(p.pacing);
+    app::Pacer pacer(p.pacing, app::sim_epoch_from_environment());  // one pad clock
     bool stopped = false;
     while (!stopped) {
       const bool imu_first = p.publish_imu && next_imu.stamp_ns < next_gt_ns;

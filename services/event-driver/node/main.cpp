@@ -169,7 +169,10 @@ int main(int argc, char** argv) {
       geometry = file->geometry();
     }
 
-    app::Pacer pacer(pacing);
+    // The simulator shares the pad's epoch with the other simulated sources; recordings keep their
+    // own stamps and anchor on their first slice.
+    app::Pacer pacer(pacing, params.source == ed::SourceKind::kSim ? app::sim_epoch_from_environment()
+                                                                    : std::nullopt);
     ed::PacketCounters counters;
     msg::EventPacket packet;
     std::uint64_t seq = 0;

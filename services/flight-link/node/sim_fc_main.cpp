@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
       }
     });
 
-    app::Pacer pacer(p.pacing);
+    app::Pacer pacer(p.pacing, app::sim_epoch_from_environment());  // one pad clock
     std::vector<std::uint8_t> datagram;
     std::uint64_t sent = 0;
     bool stopped = false;

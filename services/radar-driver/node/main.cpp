@@ -114,7 +114,10 @@ int main(int argc, char** argv) {
     rd::ScanCounters counters;
     msg::RadarScan scan;
     std::uint64_t seq = 0;
-    app::Pacer pacer(pacing);
+    // The simulator shares the pad's epoch with the other simulated sources; recordings keep their
+    // own stamps and anchor on their first scan.
+    app::Pacer pacer(pacing, source == rd::RadarSourceKind::kSim ? app::sim_epoch_from_environment()
+                                                                  : std::nullopt);
     bool stopped = false;
     const auto limit_ns = static_cast<std::int64_t>(std::llround(duration_s * 1e9));
     std::int64_t first_stamp_ns = -1;

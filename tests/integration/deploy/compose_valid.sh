@@ -8,7 +8,8 @@ launch=$1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 pairs=("config/airport/two_pads.yaml deploy/docker-compose.yml"
-       "config/airport/two_pads_discovery_server.yaml deploy/docker-compose.discovery-server.yml")
+       "config/airport/two_pads_discovery_server.yaml deploy/docker-compose.discovery-server.yml"
+       "config/airport/two_pads_secure.yaml deploy/docker-compose.secure.yml")
 for pair in "${pairs[@]}"; do
   set -- $pair
   "$launch" compose "$1" -o "$tmp/generated.yml"

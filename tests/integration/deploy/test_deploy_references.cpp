@@ -115,7 +115,12 @@ TEST(DeployReferences, ComposeFilesNameOnlyExistingPathsAndInstalledPrograms) {
       for (const auto& v : s["volumes"]) {
         const std::string spec = v.as<std::string>();
         const std::string host = spec.substr(0, spec.find(':'));
-        if (host.rfind("../", 0) == 0 || host.rfind("./", 0) == 0) {
+        if (spec.find(":/etc/mmeloc/security:ro") != std::string::npos) {
+          // The secure profile's certificates: made per airport by make-certs.sh, never committed
+          // (private keys); the compose file names make-certs.sh's documented output folder.
+          EXPECT_EQ(host, "../deploy/security/out") << name;
+          EXPECT_TRUE(fs::is_regular_file("deploy/security/make-certs.sh"));
+        } else if (host.rfind("../", 0) == 0 || host.rfind("./", 0) == 0) {
           EXPECT_TRUE(fs::exists(file.parent_path() / host)) << name << ": " << host;
         } else {
           EXPECT_TRUE(named_volumes.count(host)) << name << ": undeclared volume " << host;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <mmeloc/config/reader.hpp>
 #include <mmeloc/launcher/airport.hpp>
 
@@ -159,4 +160,82 @@ TEST(LauncherAirport, ComposeHasOneServicePerPadServiceWithSharedMemorySettings)
   EXPECT_EQ(s["pad-B-tracker"]["environment"]["MMELOC_HEALTH_INSTANCE"].as<std::string>(),
             "B/tracker");
   EXPECT_TRUE(c["volumes"]["recordings"]);
+}
+
+// GIVEN the secure profile (security: {dir: ...}) WHEN parsed THEN every mmE-Loc service (pad and
+// airport level) gets --security-dir with the folder, custom programs do not, and compose mounts
+// the folder read-only at one path that the services are pointed to.
+TEST(LauncherAirport, SecureProfileGivesEveryServiceTheCertificatesFolder) {
+  std::string text = kMinimal + "security: {dir: \"${certs}\"}\n";
+  auto replace = [&](const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+  };
+  replace("vars:\n", "vars:\n  - {name: certs, value: deploy/security/out}\n");
+  replace("    - {name: tracker}\n", "    - {name: tracker}\n    - {name: probe, executable: /bin/true}\n");
+  const auto a = launcher::parse_airport_string(text, "t.yaml", {{"certs", "/srv/certs"}});
+  EXPECT_EQ(a.security_dir, "/srv/certs");
+  for (const auto& s : a.services) {
+    SCOPED_TRACE(s.label());
+    const auto flag = std::find(s.args.begin(), s.args.end(), "--security-dir");
+    if (s.name == "probe") {
+      EXPECT_EQ(flag, s.args.end());
+      EXPECT_FALSE(s.secure);
+      continue;
+    }
+    ASSERT_NE(flag, s.args.end());
+    ASSERT_NE(flag + 1, s.args.end());
+    EXPECT_EQ(*(flag + 1), "/srv/certs");
+    EXPECT_TRUE(s.secure);
+  }
+  // The recorder takes it on its record sub-command: after "record" in its arguments.
+  const auto& rec = find(a.services, "airport/recorder");
+  EXPECT_LT(std::find(rec.args.begin(), rec.args.end(), "record") - rec.args.begin(),
+            std::find(rec.args.begin(), rec.args.end(), "--security-dir") - rec.args.begin());
+
+  const YAML::Node c = YAML::Load(launcher::generate_compose(
+      a, {.pads = {}, .with_airport = true, .config_dir = "../config", .description_path = "t"}));
+  const YAML::Node tracker = c["services"]["pad-A-tracker"];
+  const auto cmd = tracker["command"].as<std::vector<std::string>>();
+  const auto flag = std::find(cmd.begin(), cmd.end(), "--security-dir");
+  ASSERT_NE(flag, cmd.end());
+  EXPECT_EQ(*(flag + 1), launcher::kContainerSecurityDir);
+  bool mounted = false;
+  for (const auto& v : tracker["volumes"]) {
+    mounted |= v.as<std::string>() == std::string("/srv/certs:") + launcher::kContainerSecurityDir + ":ro";
+  }
+  EXPECT_TRUE(mounted);
+  EXPECT_EQ(tracker["environment"]["MMELOC_SECURITY_DIR"].as<std::string>(),
+            launcher::kContainerSecurityDir);  // the image's health check reads it
+  EXPECT_FALSE(c["services"]["pad-A-probe"]["volumes"].size() > 1);
+}
+
+// GIVEN the secure profile and a folder with only some of the files WHEN checked THEN exactly the
+// missing ones are named: shared CA/governance once, and per instance its certificate, key and
+// permissions (pad A's tracker and the airport's recorder here).
+TEST(LauncherAirport, SecureProfileNamesEveryMissingCertificate) {
+  const fs::path dir = fs::path(testing::TempDir()) / "launcher-certs";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* f : {"identity_ca.pem", "permissions_ca.pem", "identity_A_tracker.pem",
+                        "identity_A_tracker.key", "permissions_A_tracker.p7s"}) {
+    std::ofstream(dir / f) << "x";
+  }
+  const std::string text = kMinimal + "security: {dir: " + dir.string() + "}\n";
+  const auto a = launcher::parse_airport_string(text, "t.yaml");
+  const auto only_a = a.select({"A"}, true);
+  std::vector<std::string> missing = launcher::missing_security_files(a, only_a);
+  std::vector<std::string> expected;
+  for (const char* f : {"governance.p7s", "identity_A_radar-driver.pem", "identity_A_radar-driver.key",
+                        "permissions_A_radar-driver.p7s", "identity_airport_recorder.pem",
+                        "identity_airport_recorder.key", "permissions_airport_recorder.p7s"}) {
+    expected.push_back((dir / f).string());
+  }
+  std::sort(missing.begin(), missing.end());
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(missing, expected);
+  // Without the profile nothing is needed.
+  EXPECT_TRUE(launcher::missing_security_files(launcher::parse_airport_string(kMinimal, "t.yaml"),
+                                               only_a)
+                  .empty());
+  fs::remove_all(dir);
 }

@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
 using mmeloc::app::Pacer;
 using mmeloc::app::PacingParams;
 using mmeloc::app::pacing_from_string;
@@ -43,4 +48,45 @@ TEST(Pacer, GivenPacingSectionThenModeAndRateAreRead) {
   EXPECT_DOUBLE_EQ(p.rate, 4.0);
   auto none = mmeloc::config::Document::load_string("other: 1\n", "p.yaml");
   EXPECT_EQ(mmeloc::app::parse_pacing(none.root()).mode, PacingParams::Mode::kRealtime);
+}
+
+namespace {
+std::int64_t realtime_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+}  // namespace
+
+// GIVEN two sources sharing an epoch 2 s ahead WHEN one is asked first for a late stamp and the
+// other for an early one THEN both put a stamp at the same instant (epoch + stamp), unlike
+// self-anchored pacers, whose first stamp is always due now.
+TEST(Pacer, GivenASharedEpochThenEverySourceDueAtEpochPlusStamp) {
+  const std::int64_t epoch = realtime_now_ns() + 2'000'000'000;
+  Pacer late_starter(pacing_from_string("realtime"), epoch);
+  Pacer early_starter(pacing_from_string("realtime"), epoch);
+  const auto a = late_starter.due(3'000'000'000);  // first call at sensor time 3 s
+  const auto b = early_starter.due(0);              // first call at sensor time 0
+  const auto b3 = early_starter.due(3'000'000'000);
+  ASSERT_TRUE(a && b && b3);
+  EXPECT_NEAR(std::chrono::duration<double>(*a - *b3).count(), 0.0, 0.01);
+  EXPECT_NEAR(std::chrono::duration<double>(*b - std::chrono::steady_clock::now()).count(), 2.0,
+              0.25);  // the wall-to-steady conversion, not a speed: generous
+}
+
+TEST(Pacer, GivenTheEpochVariableThenParsedAndBadValuesNamed) {
+  unsetenv(mmeloc::app::kSimEpochVariable);
+  EXPECT_FALSE(mmeloc::app::sim_epoch_from_environment().has_value());
+  setenv(mmeloc::app::kSimEpochVariable, "1700000000000000000", 1);
+  EXPECT_EQ(mmeloc::app::sim_epoch_from_environment(), 1700000000000000000);
+  for (const char* bad : {"soon", "12abc", "-5"}) {
+    setenv(mmeloc::app::kSimEpochVariable, bad, 1);
+    try {
+      (void)mmeloc::app::sim_epoch_from_environment();
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("MMELOC_SIM_EPOCH_NS"), std::string::npos);
+    }
+  }
+  unsetenv(mmeloc::app::kSimEpochVariable);
 }

@@ -3,6 +3,7 @@
 #include "mmeloc/config/reader.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <set>
 #include <stdexcept>
 
@@ -21,6 +22,7 @@ struct CatalogueEntry {
   bool calibration;        // takes --calibration
   bool airport_level;      // serves every pad (health as pad "airport")
   std::vector<std::string> devices;
+  bool dds = true;         // a DDS participant: takes --pad/--domain (and --security-dir)
 };
 
 const std::vector<CatalogueEntry>& catalogue() {
@@ -40,6 +42,13 @@ const std::vector<CatalogueEntry>& catalogue() {
        "config/optimizer/optimizer.yaml", true, true, false, {}},
       {"recorder", "services/recorder/node/mmeloc-recorder", "mmeloc-recorder",
        "config/recorder/recorder.yaml", false, false, true, {}},
+      // MAVLink to the drone's flight controller (UDP here; a serial port needs its device).
+      {"flight-link", "services/flight-link/node/mmeloc-flight-link", "mmeloc-flight-link",
+       "config/flight-link/flight_link.yaml", true, false, false, {}},
+      // The simulated PX4 on the scenario's drone, for the default scenario (no DDS: MAVLink only).
+      {"flight-link-sim-fc", "services/flight-link/node/mmeloc-flight-link-sim-fc",
+       "mmeloc-flight-link-sim-fc", "config/flight-link/sim_fc.yaml", false, false, false, {},
+       false},
   };
   return entries;
 }
@@ -157,8 +166,11 @@ ServiceSpec make_spec(const ServiceEntry& e, const std::string& pad, const Pad* 
         s.args.insert(s.args.end(), {"--calibration", pad_info->calibration});
         s.files.push_back(pad_info->calibration);
       }
-      s.args.insert(s.args.end(), {"--pad", pad, "--domain", std::to_string(airport.domain_id)});
+      if (entry->dds) {
+        s.args.insert(s.args.end(), {"--pad", pad, "--domain", std::to_string(airport.domain_id)});
+      }
     }
+    s.dds = entry->dds;
     if (pad_info && pad_info->hardware) s.devices = entry->devices;
   } else {
     s.executable = *e.executable;
@@ -262,8 +274,18 @@ Airport parse(config::Document& doc, const Vars& overrides) {
     a.pads.push_back(pad);
     for (const auto& e : entries) a.services.push_back(make_spec(e, pad.id, &a.pads.back(), a, p));
   }
+  if (auto sec = r.optional_section("security")) {
+    a.security_dir = substitute(sec->required<std::string>("dir"), vars, *sec);
+    if (a.security_dir.empty()) sec->fail("dir", "must not be empty (omit `security` for none)");
+  }
   for (auto& s : a.services) {
     for (auto& arg : s.args) arg = substitute(arg, vars, r);
+    // Every mmE-Loc service takes --security-dir (the recorder on its record sub-command, which
+    // its arguments end in); custom programs and the discovery server know nothing of it.
+    if (!a.security_dir.empty() && s.catalogue && s.dds) {
+      s.args.insert(s.args.end(), {"--security-dir", a.security_dir});
+      s.secure = true;
+    }
   }
   doc.finish();
   return a;
@@ -305,6 +327,29 @@ std::vector<ServiceSpec> Airport::select(const std::vector<std::string>& only_pa
     }
   }
   return out;
+}
+
+std::vector<std::string> missing_security_files(const Airport& airport,
+                                                const std::vector<ServiceSpec>& services) {
+  std::vector<std::string> missing;
+  if (airport.security_dir.empty()) return missing;
+  const std::filesystem::path dir(airport.security_dir);
+  auto need = [&](const std::string& name) {
+    const std::filesystem::path p = dir / name;
+    if (!std::filesystem::is_regular_file(p) &&
+        std::find(missing.begin(), missing.end(), p.string()) == missing.end()) {
+      missing.push_back(p.string());
+    }
+  };
+  for (const char* shared : {"identity_ca.pem", "permissions_ca.pem", "governance.p7s"}) need(shared);
+  for (const auto& s : services) {
+    if (!s.secure) continue;
+    const std::string instance = s.pad + "_" + s.name;  // make-certs.sh's file naming
+    need("identity_" + instance + ".pem");
+    need("identity_" + instance + ".key");
+    need("permissions_" + instance + ".p7s");
+  }
+  return missing;
 }
 
 std::string statistics_topics() {

@@ -63,7 +63,11 @@ std::string generate_compose(const Airport& airport, const ComposeOptions& optio
     y << "  " << compose_name(s) << ":\n";
     y << "    image: " << q(airport.image) << "\n";
     y << "    command: [" << q(s.image_command);
-    for (const auto& a : s.args) y << ", " << q(a);
+    for (std::size_t i = 0; i < s.args.size(); ++i) {
+      // The secure profile's folder is mounted at one place in every container.
+      const bool security_value = s.secure && i > 0 && s.args[i - 1] == "--security-dir";
+      y << ", " << q(security_value ? std::string(kContainerSecurityDir) : s.args[i]);
+    }
     y << "]\n";
     y << "    network_mode: host\n";
     y << "    ipc: host\n";
@@ -74,9 +78,11 @@ std::string generate_compose(const Airport& airport, const ComposeOptions& optio
     std::map<std::string, std::string> env = airport.environment();
     for (const auto& [k, v] : s.env) env[k] = v;
     // The image's health check reads this instance's own ServiceHealth.
-    if (s.catalogue) {
+    if (s.catalogue && s.dds) {
       env["MMELOC_HEALTH_INSTANCE"] = s.label();
       env["MMELOC_DOMAIN"] = std::to_string(airport.domain_id);
+      // ... through DDS Security in the secure profile (mmeloc-topic as "airport/monitor").
+      if (s.secure) env["MMELOC_SECURITY_DIR"] = kContainerSecurityDir;
     } else {
       env["MMELOC_HEALTH_INSTANCE"] = "";  // not an mmE-Loc service: no ServiceHealth to check
     }
@@ -90,6 +96,12 @@ std::string generate_compose(const Airport& airport, const ComposeOptions& optio
                                   : std::string(kWorkDir) + "/" + airport.recordings_dir;
       y << "      - " << q("recordings:" + dir) << "\n";
       recordings = true;
+    }
+    if (s.secure) {
+      // Relative folders are relative to the repository root, like config/ (compose file in deploy/).
+      const std::string host = airport.security_dir.front() == '/' ? airport.security_dir
+                                                                  : "../" + airport.security_dir;
+      y << "      - " << q(host + ":" + kContainerSecurityDir + ":ro") << "\n";
     }
     if (!s.devices.empty()) {
       y << "    devices:\n";

@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <mmeloc/dds/profiles.hpp>
 #include <mmeloc/dds/topics.hpp>
 #include <stdexcept>
@@ -117,6 +119,26 @@ struct TypedHolder final : Tap::Holder {
 };
 
 }  // namespace
+
+dds::ParticipantConfig monitor_participant(const std::string& qos_file, const std::string& profile,
+                                           int domain, std::string security_dir) {
+  if (security_dir.empty()) {
+    if (const char* env = std::getenv("MMELOC_SECURITY_DIR"); env != nullptr) security_dir = env;
+  }
+  dds::ParticipantConfig p{.qos_file = qos_file,
+                           .profile = profile,
+                           .domain_id = domain,
+                           .name = "airport/monitor",
+                           .security = std::nullopt};
+  if (!security_dir.empty()) {
+    if (!std::filesystem::is_directory(security_dir)) {
+      throw std::invalid_argument("security folder '" + security_dir +
+                                  "' does not exist (deploy/security/make-certs.sh --out DIR)");
+    }
+    p.security = dds::SecurityFiles::in_directory(security_dir, "airport", "monitor");
+  }
+  return p;
+}
 
 std::string type_of(std::string_view topic) {
   if (topic == topics::kEvents) return "mmeloc::msg::EventPacket";

@@ -15,6 +15,7 @@
 //     - {id: A, pad_config: config/pads/pad_A.yaml}
 //     - {id: B}                                # adding a pad is one line
 //   airport_services: [{name: recorder}]
+//   security: {dir: deploy/security/out}       # the secure profile: DDS Security for every service
 
 #include <map>
 #include <optional>
@@ -63,6 +64,10 @@ struct ServiceSpec {
   std::map<std::string, std::string> env;  ///< extra environment of this service
   RestartSettings restart;
   bool catalogue = false;  ///< executable is a build-tree path
+  bool dds = true;         ///< a DDS participant (catalogue services; false: e.g. the simulated FC)
+  /// Secure profile: args end with `--security-dir <Airport::security_dir>` (compose rewrites the
+  /// value to the folder's path inside the container).
+  bool secure = false;
 
   /// "A/tracker", "airport/recorder".
   std::string label() const { return pad + "/" + name; }
@@ -86,6 +91,10 @@ struct Airport {
   std::string image = "mmeloc:latest";  ///< compose: the image every service runs
   std::string recordings_dir = "recordings";  ///< recorder output (relative: to the working dir)
   std::string default_pad_config;             ///< pad_defaults.pad_config (airport services)
+  /// The secure profile (`security: {dir: ...}`): the folder of deploy/security/make-certs.sh's
+  /// files; every catalogue service runs with DDS Security and its own instance's identity and
+  /// permissions. Empty: no security.
+  std::string security_dir;
   RestartSettings restart;
   std::vector<Pad> pads;
   std::vector<ServiceSpec> services;  ///< in start order: airport services first, then per pad
@@ -107,6 +116,15 @@ using Vars = std::map<std::string, std::string>;
 Airport load_airport(const std::string& file, const Vars& vars = {});
 Airport parse_airport_string(const std::string& text, const std::string& source_name,
                              const Vars& vars = {});
+
+/// The secure profile's files that `services` need and that are not in airport.security_dir
+/// (CA certificates, governance, and per instance "<pad>/<service>" its identity certificate, key
+/// and signed permissions), as paths. Empty when all are there or security is off.
+std::vector<std::string> missing_security_files(const Airport& airport,
+                                                const std::vector<ServiceSpec>& services);
+
+/// Where compose mounts the security folder in every container (read-only).
+inline constexpr const char* kContainerSecurityDir = "/etc/mmeloc/security";
 
 /// Fast DDS statistics topics enabled by `statistics: true` (FASTDDS_STATISTICS).
 std::string statistics_topics();

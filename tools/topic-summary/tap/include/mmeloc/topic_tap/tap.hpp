@@ -31,6 +31,12 @@ struct Sample {
 
 using Callback = std::function<void(const Sample&)>;
 
+/// The monitoring tools' participant: named "airport/monitor"; with `security_dir` (or, when
+/// empty, $MMELOC_SECURITY_DIR) it authenticates with that identity from make-certs.sh's folder
+/// (reads every pad, publishes nothing). A folder that does not exist is std::invalid_argument.
+dds::ParticipantConfig monitor_participant(const std::string& qos_file, const std::string& profile,
+                                           int domain, std::string security_dir = "");
+
 /// The DDS type name of a topic (e.g. "mmeloc::msg::EventPacket"); empty when not ours.
 std::string type_of(std::string_view topic);
 
