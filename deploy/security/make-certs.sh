@@ -17,10 +17,9 @@
 # Usage: make-certs.sh --out DIR [--pads "A B"] [--days N] [--domain-max N]
 #                      [--sensor-protection NONE|SIGN|ENCRYPT] [--estimate-protection SIGN|ENCRYPT]
 #                      [--discovery-protection NONE|SIGN|ENCRYPT]
-# Cost of the switches (measured by the security test, see deploy/security/README.md): SIGN adds
-# an HMAC per submessage; ENCRYPT adds AES-GCM over the payload (about the same CPU as SIGN with
-# AES-NI; the estimates are small). Sensor streams carry up to megabytes per millisecond, hence
-# SIGN by default.
+# Cost of the switches (bench/dds-security/pad_cost.sh, figures in deploy/security/README.md):
+# SIGN adds an HMAC per submessage, ENCRYPT AES-GCM over the payload. Security costs a pad about
+# 0.2-0.3 cores; unsigned sensor streams (NONE) measured no cheaper than SIGN, hence SIGN.
 set -euo pipefail
 
 out="" pads="A B" days=825 domain_max=232
