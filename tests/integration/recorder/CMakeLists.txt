@@ -8,7 +8,7 @@ mmeloc_add_executable(NAME mmeloc-test-recorder-feed
 
 mmeloc_add_unit_test(NAME mmeloc_recorder_integration_tests
   SOURCES test_recorder_processes.cpp test_recorder_split_csv.cpp
-  LINK mmeloc::recorder_core mmeloc::msgs SQLite::SQLite3
+  LINK mmeloc::recorder_core mmeloc::msgs SQLite::SQLite3 mmeloc::test_support
   LABEL integration
   TIMEOUT 180)
 target_compile_definitions(mmeloc_recorder_integration_tests PRIVATE

@@ -31,6 +31,7 @@
 #include "mmeloc/recorder/recording.hpp"
 #include "mmeloc/recorder/split_writer.hpp"
 #include "mmeloc/recorder/trajectory.hpp"
+#include "mmeloc/test_support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 namespace rec = mmeloc::recorder;
@@ -116,17 +117,13 @@ std::vector<std::pair<std::string, std::string>> mcap_messages(const fs::path& f
   return out;
 }
 
-class RecorderReading : public ::testing::Test {
+class RecorderReading : public mmeloc::test_support::ScratchDirTest {
  protected:
+  RecorderReading() : ScratchDirTest("mmeloc-recorder-read") {}
   void SetUp() override {
     domain_ = static_cast<int>(getpid() % 200) + 10;
-    dir_ = fs::temp_directory_path() /
-           ("mmeloc-recorder-read-" + std::to_string(getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    ScratchDirTest::SetUp();
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   /// Runs mmeloc-recorder with `args`; stdout into `out` (if given). The exit code.
   int recorder(const std::vector<std::string>& args, const fs::path& out = {},
@@ -143,7 +140,6 @@ class RecorderReading : public ::testing::Test {
   }
 
   int domain_ = 0;
-  fs::path dir_;
 };
 
 /// A split recording of pad A: 300 locations (stamp 1 s + i ms, seq i) and 300 event packets of 50

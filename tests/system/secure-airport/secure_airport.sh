@@ -61,29 +61,45 @@ cat "$tmp/alone.out"
 grep -q "$tmp/empty/identity_ca.pem" "$tmp/alone.out" || fail "the tracker did not name the missing file"
 
 # 2. With the airport's certificates: the chain runs secured.
+# Known upstream flakiness, kept visible: with Debian's Fast DDS 2.9.1 and 9 secured participants
+# starting together, one writer-reader pair now and then never completes its secure endpoint
+# match (the source logs "subscriber(s) not matched after 10 s"; seen in about 1 launch of 4,
+# always a different pair, never without security). Such a launch is reported and run once more;
+# any other failure, or a second one, fails the test.
 bash deploy/security/make-certs.sh --out "$tmp/certs" --pads A > /dev/null || fail "make-certs.sh"
-"$launch" run "$tmp/secure.yaml" --build-dir "$build" --var security_dir="$tmp/certs" \
-  --var duration=6 --var recording="$tmp/secure.bag" --duration 28 --sim-start-delay 10 \
-  --log-dir "$tmp/log" \
-  > "$tmp/launch.out" 2>&1 &
-launch_pid=$!
 local_profile=(--domain "$domain" --participant-profile mmeloc_participant_local)
-"$topic" status --once --wait 60 "${local_profile[@]}" --security-dir "$tmp/certs" \
-  --require A/tracker,A/optimizer,A/radar-driver,A/event-driver,A/world-sim > "$tmp/status" ||
-  { cat "$tmp/status"; fail "not every secured service reported healthy to the airport monitor"; }
-"$topic" list --wait 4 "${local_profile[@]}" > "$tmp/intruder" 2>&1
-cat "$tmp/intruder"
-if grep -q "mmeloc/" "$tmp/intruder"; then fail "a monitor without certificates discovered topics"; fi
-wait "$launch_pid"
-rc=$?
-launch_pid=
-[ "$rc" -eq 0 ] || fail "secure launch exited $rc"
-"$recorder" info "$tmp/secure.bag" > "$tmp/info" || { cat "$tmp/info"; fail "recorder info"; }
-cat "$tmp/info"
 count() { awk -v t="$1" '$1 == t && $2 == "A" { n += $4 } END { print n + 0 }' "$tmp/info"; }
-for t in mmeloc/events mmeloc/radar mmeloc/imu mmeloc/drone_measurement mmeloc/drone_location; do
-  n=$(count "$t")
-  echo "secure recording: $t $n messages"
-  [ "$n" -gt 0 ] || fail "no $t in the secure recording"
-done
+secure_run() {  # attempt: 0 = every check passed, 2 = an endpoint never matched, fails otherwise
+  rm -rf "$tmp/secure.bag" "$tmp/log"
+  "$launch" run "$tmp/secure.yaml" --build-dir "$build" --var security_dir="$tmp/certs" \
+    --var duration=6 --var recording="$tmp/secure.bag" --duration 28 --sim-start-delay 10 \
+    --log-dir "$tmp/log" > "$tmp/launch.out" 2>&1 &
+  launch_pid=$!
+  "$topic" status --once --wait 60 "${local_profile[@]}" --security-dir "$tmp/certs" \
+    --require A/tracker,A/optimizer,A/radar-driver,A/event-driver,A/world-sim > "$tmp/status" ||
+    { cat "$tmp/status"; fail "not every secured service reported healthy to the airport monitor"; }
+  "$topic" list --wait 4 "${local_profile[@]}" > "$tmp/intruder" 2>&1
+  cat "$tmp/intruder"
+  if grep -q "mmeloc/" "$tmp/intruder"; then fail "a monitor without certificates discovered topics"; fi
+  wait "$launch_pid"
+  local rc=$?
+  launch_pid=
+  [ "$rc" -eq 0 ] || fail "secure launch exited $rc"
+  "$recorder" info "$tmp/secure.bag" > "$tmp/info" || { cat "$tmp/info"; fail "recorder info"; }
+  cat "$tmp/info"
+  local t n missing=""
+  for t in mmeloc/events mmeloc/radar mmeloc/imu mmeloc/drone_measurement mmeloc/drone_location; do
+    n=$(count "$t")
+    echo "secure recording (attempt $1): $t $n messages"
+    [ "$n" -gt 0 ] || missing="$missing $t"
+  done
+  [ -z "$missing" ] && return 0
+  if grep -q "not matched after 10 s" "$tmp/launch.out"; then
+    echo "FINDING (attempt $1): nothing on$missing; an endpoint never matched:"
+    grep "not matched after 10 s" "$tmp/launch.out"
+    return 2
+  fi
+  fail "nothing on$missing in the secure recording"
+}
+secure_run 1 || { secure_run 2 || fail "an endpoint never matched in two secure launches"; }
 echo "secure profile: refused without certificates, ran and recorded with them"

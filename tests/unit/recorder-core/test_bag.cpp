@@ -11,23 +11,16 @@
 
 #include "mmeloc/recorder/bag.hpp"
 #include "mmeloc/recorder/gap_tracker.hpp"
+#include "mmeloc/test_support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 namespace rec = mmeloc::recorder;
 
 namespace {
 
-class Scratch : public ::testing::Test {
+class Scratch : public mmeloc::test_support::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("mmeloc-bag-" + std::to_string(getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  Scratch() : ScratchDirTest("mmeloc-bag") {}
 };
 
 std::vector<std::uint8_t> payload(std::size_t n, std::uint8_t seed) {

@@ -16,23 +16,16 @@
 
 #include "mmeloc/recorder/record_pipeline.hpp"
 #include "mmeloc/recorder/recording.hpp"
+#include "mmeloc/test_support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 namespace rec = mmeloc::recorder;
 
 namespace {
 
-class PipelineScratch : public ::testing::Test {
+class PipelineScratch : public mmeloc::test_support::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("mmeloc-pipeline-" + std::to_string(getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  PipelineScratch() : ScratchDirTest("mmeloc-pipeline") {}
 };
 
 /// A payload that starts like every mmE-Loc sample (CDR little endian, Header.pad_id first), then

@@ -9,22 +9,16 @@
 
 #include "mmeloc/recorder/recording.hpp"
 #include "mmeloc/recorder/split_writer.hpp"
+#include "mmeloc/test_support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 namespace rec = mmeloc::recorder;
 
 namespace {
 
-class RecordingScratch : public ::testing::Test {
+class RecordingScratch : public mmeloc::test_support::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("mmeloc-recording-" + std::to_string(getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  RecordingScratch() : ScratchDirTest("mmeloc-recording") {}
 
   /// 90 messages of 30 kB on two topics (receive_ns = index) into 256 KiB files of 4 KiB pages.
   std::vector<fs::path> write_split(const std::string& stem) {
@@ -46,7 +40,6 @@ class RecordingScratch : public ::testing::Test {
     return w.files();
   }
 
-  fs::path dir_;
 };
 
 TEST_F(RecordingScratch, TheFirstFileTheDirectoryAndTheBaseNameGiveTheWholeSetInOrder) {

@@ -7,23 +7,16 @@
 
 #include "mmeloc/recorder/bag.hpp"
 #include "mmeloc/recorder/split_writer.hpp"
+#include "mmeloc/test_support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 namespace rec = mmeloc::recorder;
 
 namespace {
 
-class SplitScratch : public ::testing::Test {
+class SplitScratch : public mmeloc::test_support::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("mmeloc-split-" + std::to_string(getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  SplitScratch() : ScratchDirTest("mmeloc-split") {}
 };
 
 const rec::TopicInfo kTopic{"t", "mmeloc::msg::X", "struct X { long a; };", "estimate", "A"};
