@@ -48,6 +48,16 @@ class DdsSecurity : public ::testing::Test {
     return c;
   }
 
+  /// A copy of the airport's files in `g_certs/<name>`, for a test to alter without touching them.
+  static std::filesystem::path copy_of_certs(const std::string& name) {
+    const std::filesystem::path dir = g_certs / name;
+    std::filesystem::create_directories(dir);
+    for (const auto& f : std::filesystem::directory_iterator(g_certs)) {
+      if (f.is_regular_file()) std::filesystem::copy_file(f.path(), dir / f.path().filename());
+    }
+    return dir;
+  }
+
   static msg::RadarScan scan(std::uint64_t seq) {
     msg::RadarScan s;
     s.header().seq(seq);

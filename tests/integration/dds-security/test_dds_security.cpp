@@ -104,11 +104,7 @@ TEST_F(DdsSecurity, GivenRadarDriverIdentityThenOnlyItsOwnTopicInItsOwnPad) {
 }
 
 TEST_F(DdsSecurity, GivenTamperedPermissionsThenParticipantRefused) {
-  const fs::path dir = g_certs / "tampered";
-  fs::create_directories(dir);
-  for (const auto& f : fs::directory_iterator(g_certs)) {
-    if (f.is_regular_file()) fs::copy_file(f.path(), dir / f.path().filename());
-  }
+  const fs::path dir = copy_of_certs("tampered");
   ParticipantConfig c = config("A", "radar-driver");
   c.security = SecurityFiles::in_directory(dir, "A", "radar-driver");
   EXPECT_EQ(error_of([&] { Participant p(c); }), "");  // control: the copy as made works
@@ -123,11 +119,7 @@ TEST_F(DdsSecurity, GivenTamperedPermissionsThenParticipantRefused) {
 }
 
 TEST_F(DdsSecurity, GivenPermissionsSignedWithOwnIdentityKeyThenRefused) {
-  const fs::path dir = g_certs / "self-signed";
-  fs::create_directories(dir);
-  for (const auto& f : fs::directory_iterator(g_certs)) {
-    if (f.is_regular_file()) fs::copy_file(f.path(), dir / f.path().filename());
-  }
+  const fs::path dir = copy_of_certs("self-signed");
   ParticipantConfig c = config("A", "radar-driver");
   c.security = SecurityFiles::in_directory(dir, "A", "radar-driver");
   EXPECT_EQ(error_of([&] { Participant p(c); }), "");  // control: the copy as made works
