@@ -2,7 +2,8 @@
 # The main job: installs what is missing, builds, then runs the pipeline on the built-in default
 # scenario (config/scenarios/indoor_default.yaml) over DDS in real time, each service its own
 # process under mmeloc-launch with the recorder recording, and ends with a summary of every topic
-# seen (samples, rate, gaps, latency) and of the recording.
+# seen (samples, rate, gaps, latency), of the recording, and the evaluation of the recording
+# (mmeloc-evaluate recording: error, latency per stage, CPU and memory per service).
 # Options: --duration S (scenario seconds, default 12; the drone is fully in view from ~4 s).
 # The drone_measurement and drone_location rows show how much of the time the drone was localised;
 # the job's status checks that every sensor and service topic flowed.
@@ -53,6 +54,10 @@ wait "$launch_pid" || launch_status=$?
 if [ -f "$recording" ]; then
   echo "main job: recording $recording"
   "$bin/services/recorder/node/mmeloc-recorder" info "$recording" || status=1
+  # The run's figures from its recording: accuracy against the recorded ground truth, latency
+  # per stage, CPU and memory per service, against the goals (tools/evaluate/README.md).
+  "$bin/tools/evaluate/mmeloc-evaluate" recording "$recording" --json "${recording%.bag}.json" ||
+    status=1
 fi
 echo "main job: finished with status $status (launcher: $launch_status)"
 [ "$status" -ne 0 ] || status=$launch_status

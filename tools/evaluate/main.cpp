@@ -1,6 +1,7 @@
-// mmeloc-evaluate: the in-process evaluation (issue 8). `run` evaluates methods on one scenario
-// and prints a table (optionally JSON); `suite` runs every scenario of a folder with every method
-// and writes docs/results.md, its JSON and its plots.
+// mmeloc-evaluate: the evaluation (issue 8). `run` evaluates methods in one process on one
+// scenario and prints a table (optionally JSON); `suite` runs every scenario of a folder with every
+// method and writes docs/results.md, its JSON and its plots; `recording` evaluates the recording of
+// a real-time run over DDS (error, latency per stage, CPU and memory per service).
 #include "mmeloc/app/main.hpp"
 
 #include <fmt/format.h>
@@ -15,6 +16,7 @@
 #ifdef MMELOC_EVALUATE_PLOTS
 #include "mmeloc/evaluate/plots.hpp"
 #endif
+#include "mmeloc/evaluate/recorded_run.hpp"
 #include "mmeloc/evaluate/report.hpp"
 #include "mmeloc/evaluate/results_json.hpp"
 #include "mmeloc/evaluate/run.hpp"
@@ -100,6 +102,13 @@ int main(int argc, char** argv) {
 #ifdef MMELOC_EVALUATE_PLOTS
     suite->add_option("--plots", plots_dir, "folder for the PNG plots");
 #endif
+    evaluate::RecordingCommand rc;
+    CLI::App* recording = cli.add_subcommand(
+        "recording", "evaluate a recording of a real-time run over DDS (mmeloc-recorder)");
+    recording->add_option("recording", rc.recording, "bag file, split set or its folder")
+        ->required();
+    recording->add_option("--pad", rc.pad, "pad to evaluate (default: the only one recorded)");
+    recording->add_option("--json", rc.json_file, "write the results as JSON here");
     try {
       cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -114,6 +123,10 @@ int main(int argc, char** argv) {
       return app::ExitCode::kConfigError;
     }
 
+    if (*recording) {
+      return evaluate::run_recording_command(rc) == 0 ? app::ExitCode::kOk
+                                                      : app::ExitCode::kInputError;
+    }
     if (*run) {
       ro.scenario_file = scenario_path(scenario);
       ro.root_dir = root;

@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
     std::string log_dir;
     double duration_s = 0.0;
     double sim_start_delay_s = 4.0;
+    double start_interval_s = -1.0;  // < 0: the description's start_interval_s
     std::string output;
     std::string config_dir = "../config";
 
@@ -66,6 +67,10 @@ int main(int argc, char** argv) {
     run->add_option("--sim-start-delay", sim_start_delay_s,
                     "[s] simulated sources start scenario time 0 this long after the launch")
         ->check(CLI::Range(0.0, 600.0));
+    run->add_option("--start-interval", start_interval_s,
+                    "[s] between successive service starts (overrides start_interval_s); the "
+                    "simulated sources' scenario time 0 moves back by the whole stagger")
+        ->check(CLI::Range(0.0, 60.0));
     run->add_option("--duration", duration_s, "stop everything after S seconds (0 = until signalled)")
         ->check(CLI::Range(0.0, 1e7));
     CLI::App* print = cli.add_subcommand("print", "print the commands and environment, run nothing");
@@ -144,12 +149,16 @@ int main(int argc, char** argv) {
     options.log_dir = log_dir.empty() ? airport.log_dir : log_dir;
     options.duration_s = duration_s;
     options.env = airport.environment();
-    // One pad clock for the simulated sources: scenario time 0 is due `sim_start_delay_s` from
-    // now for all of them (app::kSimEpochVariable), whenever each has started and matched.
+    options.start_interval_s = start_interval_s >= 0 ? start_interval_s : airport.start_interval_s;
+    // One pad clock for the simulated sources: scenario time 0 is due `sim_start_delay_s` after
+    // the last service has been started, for all of them (app::kSimEpochVariable), whenever
+    // each has started and matched.
+    const double stagger_s =
+        options.start_interval_s * static_cast<double>(services.empty() ? 0 : services.size() - 1);
     const auto epoch_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                               std::chrono::system_clock::now().time_since_epoch())
                               .count() +
-                          static_cast<std::int64_t>(sim_start_delay_s * 1e9);
+                          static_cast<std::int64_t>((sim_start_delay_s + stagger_s) * 1e9);
     options.env[mmeloc::app::kSimEpochVariable] = std::to_string(epoch_ns);
     return static_cast<ExitCode>(launcher::supervise(services, options));
   });

@@ -13,26 +13,16 @@
 #include "mmeloc/msg/ObjectTrackPubSubTypes.h"
 #include "mmeloc/msg/RadarScanPubSubTypes.h"
 #include "mmeloc/msg/ServiceHealthPubSubTypes.h"
+#include "mmeloc/msg/cdr_decode.hpp"
 #include "mmeloc/msg/event_packing.hpp"
 
 namespace mmeloc::recorder_node {
 
 namespace {
 
-using eprosima::fastrtps::rtps::SerializedPayload_t;
-
 template <class PubSubType>
 bool decode(std::span<const std::uint8_t> bytes, typename PubSubType::type& sample) {
-  if (bytes.size() < 4) return false;
-  SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
-  std::memcpy(payload.data, bytes.data(), bytes.size());
-  payload.length = static_cast<std::uint32_t>(bytes.size());
-  PubSubType type;
-  try {
-    return type.deserialize(&payload, &sample);
-  } catch (...) {
-    return false;
-  }
+  return msg::decode_cdr<PubSubType>(bytes, sample);
 }
 
 /// One row being built: a name and a value per cell.

@@ -9,6 +9,7 @@
 #include "mmeloc/dds/profiles.hpp"
 #include "mmeloc/dds/topics.hpp"
 #include "mmeloc/msg/DroneLocationPubSubTypes.h"
+#include "mmeloc/msg/cdr_decode.hpp"
 #include "mmeloc/msg/DroneMeasurementPubSubTypes.h"
 #include "mmeloc/msg/EventPacketPubSubTypes.h"
 #include "mmeloc/msg/GroundTruthPubSubTypes.h"
@@ -25,23 +26,9 @@ namespace mdds = mmeloc::dds;
 using eprosima::fastrtps::rtps::InstanceHandle_t;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 
-SerializedPayload_t payload_of(const std::vector<std::uint8_t>& bytes) {
-  SerializedPayload_t p(static_cast<std::uint32_t>(bytes.size()));
-  std::memcpy(p.data, bytes.data(), bytes.size());
-  p.length = static_cast<std::uint32_t>(bytes.size());
-  p.encapsulation = bytes.size() >= 2 && bytes[1] == 1 ? CDR_LE : CDR_BE;
-  return p;
-}
-
 template <class PubSubType>
 bool decode(const std::vector<std::uint8_t>& bytes, typename PubSubType::type& sample) {
-  PubSubType type;
-  SerializedPayload_t payload = payload_of(bytes);
-  try {
-    return type.deserialize(&payload, &sample);
-  } catch (...) {
-    return false;
-  }
+  return msg::decode_cdr<PubSubType>(bytes, sample);
 }
 
 /// A type support with the name, size bound and key of `Real` that keeps samples serialised: the

@@ -104,4 +104,23 @@ rc=$?
 [ "$rc" -eq 0 ] || fail "always + clean exits: status $rc, expected 0"
 [ "$(grep -c '^tick$' "$tmp/log8/T_ticker.log")" -ge 3 ] || fail "always + clean exits: not rerun"
 
+# 9. start_interval_s: services start one after another, at least the interval apart, in order;
+#    --start-interval overrides it. Each prints the monotonic time at which it ran.
+describe stagger on-failure 1 '    - {name: first, executable: bash, args: ["-c", "read u rest < /proc/uptime; echo $u; exec sleep 1000"]}
+    - {name: second, executable: bash, args: ["-c", "read u rest < /proc/uptime; echo $u; exec sleep 1000"]}
+    - {name: third, executable: bash, args: ["-c", "read u rest < /proc/uptime; echo $u; exec sleep 1000"]}'
+sed -i 's/^domain_id: 0$/domain_id: 0\nstart_interval_s: 0.4/' "$tmp/stagger.yaml"
+"$launch" run "$tmp/stagger.yaml" --duration 2.5 --log-dir "$tmp/log9" > "$tmp/out9" 2>&1
+rc=$?
+[ "$rc" -eq 0 ] || { cat "$tmp/out9"; fail "stagger: status $rc, expected 0"; }
+grep -q 'starting 3 services 0.4 s apart' "$tmp/out9" || fail "stagger: not announced"
+t1=$(grep -m1 -E '^[0-9.]+$' "$tmp/log9/T_first.log")
+t2=$(grep -m1 -E '^[0-9.]+$' "$tmp/log9/T_second.log")
+t3=$(grep -m1 -E '^[0-9.]+$' "$tmp/log9/T_third.log")
+awk -v a="$t1" -v b="$t2" -v c="$t3" 'BEGIN { exit !(b - a >= 0.35 && c - b >= 0.35) }' ||
+  fail "stagger: started at $t1, $t2, $t3 (expected 0.4 s apart; /proc/uptime has 10 ms steps)"
+"$launch" run "$tmp/stagger.yaml" --duration 1.0 --start-interval 0 > "$tmp/out9b" 2>&1 ||
+  fail "stagger override: launch failed"
+grep -q 'starting 3 services$' "$tmp/out9b" || fail "--start-interval 0 did not override"
+
 echo "launcher supervision: all cases passed"

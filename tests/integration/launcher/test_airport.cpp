@@ -134,6 +134,14 @@ TEST(LauncherAirport, MistakesAreReportedAtTheirKey) {
   recorder_on_pad.replace(recorder_on_pad.find("{name: tracker}"), 15, "{name: recorder}");
   EXPECT_NE(error_of(recorder_on_pad).find("airport_services"), std::string::npos);
 
+  std::string bad_interval = kMinimal + "start_interval_s: -1\n";
+  EXPECT_NE(error_of(bad_interval).find("start_interval_s"), std::string::npos)
+      << error_of(bad_interval);
+  EXPECT_DOUBLE_EQ(launcher::parse_airport_string(kMinimal + "start_interval_s: 0.5\n", "t.yaml")
+                       .start_interval_s,
+                   0.5);
+  EXPECT_DOUBLE_EQ(launcher::parse_airport_string(kMinimal, "t.yaml").start_interval_s, 0.0);
+
   std::string typo_key = kMinimal + "statstics: true\n";
   EXPECT_NE(error_of(typo_key).find("statstics"), std::string::npos);
 }

@@ -24,7 +24,8 @@ build=$1
 launch=$build/tools/launcher/mmeloc-launch
 topic=$build/tools/topic-monitor/mmeloc-topic
 recorder=$build/services/recorder/node/mmeloc-recorder
-for p in "$launch" "$topic" "$recorder" "$build/services/tracker/node/mmeloc-tracker" \
+evaluate=$build/tools/evaluate/mmeloc-evaluate
+for p in "$launch" "$topic" "$recorder" "$evaluate" "$build/services/tracker/node/mmeloc-tracker" \
          "$build/services/optimizer/node/mmeloc-optimizer" "$build/tools/world-sim/mmeloc-world-sim" \
          "$build/services/radar-driver/node/mmeloc-radar-driver" \
          "$build/services/event-driver/node/mmeloc-event-driver"; do
@@ -278,5 +279,15 @@ for pad in A B; do
   [ "$n" -ge 50 ] || fail "pad $pad: only $n locations matched to ground truth"
   awk -v m="$med" 'BEGIN { exit !(m >= 0 && m < 0.3) }' ||
     fail "pad $pad: median location error $med m (bound 0.3 m)"
+  # mmeloc-evaluate's recording evaluation agrees with this independent computation (its median
+  # interpolates between the middle ranks, this one takes the lower: a few mm at most).
+  "$evaluate" recording "$bag" --pad "$pad" --json "$tmp/evaluation_$pad.json" > "$tmp/evaluation_$pad.out" 2>&1 ||
+    { cat "$tmp/evaluation_$pad.out"; fail "mmeloc-evaluate recording --pad $pad failed"; }
+  cat "$tmp/evaluation_$pad.out"
+  emed=$(sed -n 's/.*3D error mean [0-9.]* m, median \([0-9.]*\),.*/\1/p' "$tmp/evaluation_$pad.out")
+  awk -v a="$emed" -v b="$med" 'BEGIN { d = a - b; exit !(a != "" && d < 0.005 && d > -0.005) }' ||
+    fail "pad $pad: mmeloc-evaluate median $emed m, independent median $med m"
+  grep -q "^             $pad/tracker " "$tmp/evaluation_$pad.out" ||
+    fail "pad $pad: the evaluation has no CPU / memory of the pad's tracker"
 done
 step "airport over network namespaces: all checks passed"

@@ -210,6 +210,7 @@ Airport parse(config::Document& doc, const Vars& overrides) {
   a.domain_id = r.required<int>("domain_id", {0, 232});
   a.statistics = r.optional<bool>("statistics", false);
   a.log_dir = r.optional<std::string>("log_dir", "");
+  a.start_interval_s = r.optional<double>("start_interval_s", 0.0, {0.0, 60.0});
   a.image = r.optional<std::string>("image", "mmeloc:latest");
   if (auto d = r.optional_section("discovery")) {
     const std::string mode = d->choice("mode", {"multicast", "discovery-server"});

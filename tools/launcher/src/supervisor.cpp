@@ -90,8 +90,23 @@ class Supervisor {
       duration_end_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                          std::chrono::duration<double>(options_.duration_s));
     }
-    note("starting " + std::to_string(children_.size()) + " services");
-    for (auto& c : children_) start(c);
+    char apart[48] = "";
+    if (options_.start_interval_s > 0) {
+      std::snprintf(apart, sizeof apart, " %.1f s apart", options_.start_interval_s);
+    }
+    note("starting " + std::to_string(children_.size()) + " services" + apart);
+    // The first service now, the others scheduled as if restarting (the loop starts them when
+    // due, draining output meanwhile).
+    const auto now = Clock::now();
+    for (std::size_t i = 0; i < children_.size(); ++i) {
+      if (i == 0 || options_.start_interval_s <= 0) {
+        start(children_[i]);
+      } else {
+        children_[i].restart_at =
+            now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                      options_.start_interval_s * static_cast<double>(i)));
+      }
+    }
     loop();
     restore_signals();
     int status = failed_ ? 1 : 0;

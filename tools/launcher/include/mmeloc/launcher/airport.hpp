@@ -95,6 +95,14 @@ struct Airport {
   /// files; every catalogue service runs with DDS Security and its own instance's identity and
   /// permissions. Empty: no security.
   std::string security_dir;
+  /// [s] between the starts of successive services, in start order (`start_interval_s`; 0: all
+  /// at once). The secure profile needs it: Debian's Fast DDS 2.9.1 has a data race in its
+  /// SecurityManager (fixed upstream in 2.9.2 / 2.10, eProsima/Fast-DDS#3362) that, when several
+  /// secured participants authenticate with one another at the same moment, now and then leaves
+  /// a pair that never completes its handshake, so its endpoints never match. Measured with
+  /// tests/system/secure-airport on a loaded 2-core machine: 3 of 5 launches had such a pair
+  /// with every service started at once, 0 of 6 at 1 s apart.
+  double start_interval_s = 0.0;
   RestartSettings restart;
   std::vector<Pad> pads;
   std::vector<ServiceSpec> services;  ///< in start order: airport services first, then per pad

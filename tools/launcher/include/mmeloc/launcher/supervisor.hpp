@@ -19,6 +19,7 @@ struct SupervisorOptions {
   std::filesystem::path build_dir;              ///< where catalogue executables are
   std::filesystem::path log_dir;                ///< per-service log files; empty = none
   double duration_s = 0.0;                      ///< [s] stop everything after this; 0 = run on
+  double start_interval_s = 0.0;                ///< [s] between successive first starts
   std::map<std::string, std::string> env;       ///< added to every child's environment
 };
 
