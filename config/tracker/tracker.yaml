@@ -127,4 +127,9 @@ input:
   slice_tolerance_us: 1000    # [us] events later than the slice end + this are skipped
   clock_reset_ms: 1000.0      # [ms] time jumping back further restarts the tracker
   event_timeout_ms: 50.0      # [ms] no event slice for this long: radar-only tracking
+  # [ms] over DDS the event slices lag the radar scans (tens of ms on a loaded pad computer, up to
+  # 1.6 s with the simulated camera behind real time): the node holds a scan until the slice of its
+  # time has been taken, or no packet arrived for event_timeout_ms (events stopped: radar-only at
+  # once), at most this long, so that CCT sees both in time order.
+  radar_hold_ms: 2000.0
   radar_only_gate_m: 0.5      # [m] radar-only: points this near the predicted drone position

@@ -1,13 +1,15 @@
 // mmeloc-evaluate: the evaluation (issue 8). `run` evaluates methods in one process on one
-// scenario and prints a table (optionally JSON); `suite` runs every scenario of a folder with every
-// method and writes docs/results.md, its JSON and its plots; `recording` evaluates the recording of
-// a real-time run over DDS (error, latency per stage, CPU and memory per service).
+// scenario and prints a table (optionally JSON); `files` does the same on a pad's files (events,
+// radar, IMU, ground truth); `suite` runs every scenario of a folder with every method and writes
+// docs/results.md, its JSON and its plots; `recording` evaluates the recording of a real-time run
+// over DDS (error, latency per stage, CPU and memory per service).
 #include "mmeloc/app/main.hpp"
 
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -16,10 +18,12 @@
 #ifdef MMELOC_EVALUATE_PLOTS
 #include "mmeloc/evaluate/plots.hpp"
 #endif
+#include "mmeloc/evaluate/file_inputs.hpp"
 #include "mmeloc/evaluate/recorded_run.hpp"
 #include "mmeloc/evaluate/report.hpp"
 #include "mmeloc/evaluate/results_json.hpp"
 #include "mmeloc/evaluate/run.hpp"
+#include "mmeloc/evaluate/run_files.hpp"
 
 using namespace mmeloc;
 namespace fs = std::filesystem;
@@ -60,7 +64,7 @@ std::string utc_now() {
 
 int main(int argc, char** argv) {
   return app::run_main("mmeloc-evaluate", [&] {
-    CLI::App cli{"Evaluate mmE-Loc and the baselines in one process on simulated scenarios"};
+    CLI::App cli{"Evaluate mmE-Loc and the baselines on simulated scenarios, files or recordings"};
     cli.require_subcommand(1);
     std::string root = ".";
     cli.add_option("--root", root, "repository root (configurations are relative to it)");
@@ -82,6 +86,49 @@ int main(int argc, char** argv) {
     run->add_option("--seed", ro.seed, "world and sensor seed (-1: the configurations')");
     run->add_option("--json", json_file, "write the results as JSON here");
     run->add_flag("--no-cct-stats", no_cct, "skip CCT's recall/precision pass");
+
+    evaluate::FileRunOptions fo;
+    std::string files_methods = "mmeloc", files_json, drone_extent;
+    CLI::App* files_cmd = cli.add_subcommand(
+        "files", "evaluate methods on a pad's files (events, radar, IMU, ground truth)");
+    files_cmd
+        ->add_option("--events", fo.events_file,
+                     "event file: EVT 3.0 / EVT 2.0 RAW, DAT or text 't x y p'")
+        ->required();
+    auto* uart = files_cmd->add_option("--radar-uart", fo.radar_uart_file,
+                                       "TI mmWave UART TLV capture (SDK 3.x demo data port)");
+    auto* adc = files_cmd->add_option("--radar-adc", fo.radar_adc_file, "DCA1000 raw ADC .bin");
+    uart->excludes(adc);
+    files_cmd->add_option("--radar-cfg", fo.radar_cfg,
+                          "TI .cfg of the radar capture (default: the radar-driver config's)");
+    files_cmd->add_option("--imu", fo.imu_file,
+                          "IMU CSV t_ns,ax,ay,az,gx,gy,gz,qw,qx,qy,qz (body frame D; optional)");
+    files_cmd
+        ->add_option("--truth", fo.truth_file,
+                     "ground truth, TUM 'timestamp tx ty tz qx qy qz qw' (s; body origin in W)")
+        ->required();
+    files_cmd->add_option("--calibration", fo.calibration, "calibration YAML");
+    files_cmd->add_option("--tracker-config", fo.tracker_config, "tracker YAML");
+    files_cmd->add_option("--optimizer-config", fo.optimizer_config, "optimizer YAML");
+    files_cmd->add_option("--events-offset-s", fo.events_offset_s,
+                          "added to the event times to put them on the pad clock [s]");
+    files_cmd->add_option("--radar-offset-s", fo.radar_offset_s,
+                          "pad-clock time of radar frame number 0 [s]");
+    files_cmd->add_option("--imu-offset-s", fo.imu_offset_s, "added to the IMU stamps [s]");
+    files_cmd->add_option("--truth-offset-s", fo.truth_offset_s, "added to the truth stamps [s]");
+    files_cmd
+        ->add_option("--seconds", fo.seconds, "evaluate only this span from the first slice [s]")
+        ->check(CLI::NonNegativeNumber);
+    files_cmd->add_option("--method,--methods", files_methods, "comma-separated methods, or all");
+    files_cmd->add_option("--drone-extent", drone_extent,
+                          "event-mono: the drone's extent X,Y along the image axes [m]");
+    files_cmd->add_option("--drone-type", fo.drone_type,
+                          "event-mono: a built-in drone type (dji_mini_3_pro, dji_mavic_2, ...)");
+    files_cmd->add_option("--name", fo.name,
+                          "run name in the table and JSON (default: events stem)");
+    files_cmd->add_flag("--allow-decode-errors", fo.allow_decode_issues,
+                        "count and skip corrupt event words and UART packets instead of stopping");
+    files_cmd->add_option("--json", files_json, "write the results as JSON here");
 
     std::string scenarios_dir = "config/scenarios", out_md = "docs/results.md", suite_json,
                 plots_dir, suite_methods = "all";
@@ -118,9 +165,40 @@ int main(int argc, char** argv) {
     try {
       ro.methods = evaluate::parse_methods(methods_csv);
       so.methods = evaluate::parse_methods(suite_methods);
+      fo.methods = evaluate::parse_methods(files_methods);
+      if (!drone_extent.empty()) {
+        double x = 0, y = 0;
+        char comma = 0, extra = 0;
+        if (std::sscanf(drone_extent.c_str(), "%lf %c %lf %c", &x, &comma, &y, &extra) != 3 ||
+            comma != ',') {
+          throw std::invalid_argument("--drone-extent: expected X,Y in metres, got '" +
+                                      drone_extent + "'");
+        }
+        fo.drone_extent_m = std::array<double, 2>{x, y};
+      }
     } catch (const std::invalid_argument& e) {
       std::fprintf(stderr, "mmeloc-evaluate: %s\n", e.what());
       return app::ExitCode::kConfigError;
+    }
+
+    if (*files_cmd) {
+      fo.root_dir = root;
+      evaluate::RunResult r;
+      try {
+        r = evaluate::run_files(fo);
+      } catch (const evaluate::InputFileError& e) {
+        std::fprintf(stderr, "mmeloc-evaluate: input error: %s\n", e.what());
+        return app::ExitCode::kInputError;
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "mmeloc-evaluate: %s\n", e.what());
+        return app::ExitCode::kConfigError;
+      }
+      std::fputs(evaluate::format_table(r).c_str(), stdout);
+      if (!files_json.empty()) {
+        write_text(files_json, evaluate::results_json({r}, evaluate::kFilesSource).dump(2) + "\n");
+        std::printf("wrote %s\n", files_json.c_str());
+      }
+      return app::ExitCode::kOk;
     }
 
     if (*recording) {

@@ -66,7 +66,11 @@ int main(int argc, char** argv) {
     const auto end_ns = static_cast<std::int64_t>(std::llround(duration_s * 1e9));
     const auto gt_period_ns = static_cast<std::int64_t>(std::llround(1e9 / p.ground_truth_rate_hz));
 
-    mdds::Participant participant(p.dds.participant("world-sim"));
+    // Publishes small samples only: a small shared-memory segment (Fast DDS keeps all of it
+    // resident).
+    auto participant_config = p.dds.participant("world-sim");
+    participant_config.shm_segment_bytes = mdds::kSmallShmSegmentBytes;
+    mdds::Participant participant(participant_config);
     const std::string partition = p.dds.partition();
     auto gt_writer = participant.make_writer<msg::GroundTruthPubSubType>(
         mdds::topics::kGroundTruth, mdds::profiles::kEstimate, partition);

@@ -8,6 +8,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <map>
 #include <mmeloc/dds/participant.hpp>
 #include <system_error>
@@ -85,6 +86,19 @@ void add_security_properties(const SecurityFiles& f, fdds::DomainParticipantQos&
   add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
 }
 
+// The profile's shared-memory transport with another segment size. The descriptor is shared by
+// every participant made from the profile, so it is copied, not changed.
+void set_shm_segment(std::uint32_t bytes, fdds::DomainParticipantQos& qos) {
+  for (auto& t : qos.transport().user_transports) {
+    if (const auto shm =
+            std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t)) {
+      auto mine = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(*shm);
+      mine->segment_size(bytes);
+      t = mine;
+    }
+  }
+}
+
 }  // namespace
 
 SecurityFiles SecurityFiles::in_directory(const std::filesystem::path& dir, const std::string& pad,
@@ -119,6 +133,7 @@ class ParticipantCore {
       qos.name(config.name);  // identity, not QoS: shown by discovery tools and the monitor
     }
     if (config.security) add_security_properties(*config.security, qos);
+    if (config.shm_segment_bytes > 0) set_shm_segment(config.shm_segment_bytes, qos);
     participant_ =
         factory->create_participant(static_cast<fdds::DomainId_t>(config.domain_id), qos);
     if (participant_ == nullptr) {

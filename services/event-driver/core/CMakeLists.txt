@@ -14,6 +14,7 @@ set(MMELOC_EVENT_CODEC_HEADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/include/mmeloc/event_driver/decode_counters.hpp
   ${CMAKE_CURRENT_SOURCE_DIR}/include/mmeloc/event_driver/decoder_options.hpp
   ${CMAKE_CURRENT_SOURCE_DIR}/include/mmeloc/event_driver/event.hpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/include/mmeloc/event_driver/event_slicer.hpp
   ${CMAKE_CURRENT_SOURCE_DIR}/include/mmeloc/event_driver/event_stats.hpp
   ${CMAKE_CURRENT_SOURCE_DIR}/include/mmeloc/event_driver/evt2_decoder.hpp
   ${CMAKE_CURRENT_SOURCE_DIR}/include/mmeloc/event_driver/evt3_decoder.hpp

@@ -4,7 +4,7 @@
 // logged, so the driver never stalls behind a burst. Decode defects of a recording are counted per
 // kind in health (decode_<kind>, input_<error>) and logged with their byte offsets (rate-limited).
 #include "conversions.hpp"
-#include "event_slicer.hpp"
+#include "mmeloc/event_driver/event_slicer.hpp"
 #include "issue_log.hpp"
 
 #include "mmeloc/app/main.hpp"

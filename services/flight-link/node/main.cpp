@@ -74,7 +74,11 @@ int main(int argc, char** argv) {
     fl::FlightLink link(params);
     std::atomic<std::uint64_t> imu_seq{0}, write_failures{0};
 
-    mdds::Participant participant(dds_cfg.participant("flight-link"));
+    // Publishes small samples only: a small shared-memory segment (Fast DDS keeps all of it
+    // resident).
+    auto participant_config = dds_cfg.participant("flight-link");
+    participant_config.shm_segment_bytes = mdds::kSmallShmSegmentBytes;
+    mdds::Participant participant(participant_config);
     auto imu_writer = participant.make_writer<msg::ImuSamplePubSubType>(
         mdds::topics::kImu, mdds::profiles::kSensorStream, partition);
     mdds::HealthPublisher health(

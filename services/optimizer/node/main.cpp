@@ -68,7 +68,11 @@ int main(int argc, char** argv) {
     std::atomic<std::uint64_t> measurements_in{0}, locations_out{0}, predictions_out{0},
         skipped{0}, imu_in{0};
 
-    mdds::Participant participant(dds_cfg.participant("optimizer"));
+    // Publishes small samples only: a small shared-memory segment (Fast DDS keeps all of it
+    // resident).
+    auto participant_config = dds_cfg.participant("optimizer");
+    participant_config.shm_segment_bytes = mdds::kSmallShmSegmentBytes;
+    mdds::Participant participant(participant_config);
     auto writer = participant.make_writer<msg::DroneLocationPubSubType>(
         mdds::topics::kDroneLocation, mdds::profiles::kEstimate, partition);
     mdds::HealthPublisher health(

@@ -11,6 +11,7 @@ mmeloc_add_library(NAME radar_core
     src/cfg_sender.cpp
     src/serial_port.cpp
     src/dca1000_reader.cpp
+    src/dca1000_source.cpp
     src/fmcw_processor.cpp
     src/processing_params.cpp
   PUBLIC_LINK mmeloc::geometry Eigen3::Eigen

@@ -17,7 +17,7 @@
 #include "mmeloc/geometry/calibration.hpp"
 #include "mmeloc/msg/RadarScanPubSubTypes.h"
 #include "mmeloc/radar_driver/cfg_sender.hpp"
-#include "mmeloc/radar_driver/dca1000_reader.hpp"
+#include "mmeloc/radar_driver/dca1000_source.hpp"
 #include "mmeloc/radar_driver/fmcw_processor.hpp"
 #include "mmeloc/radar_driver/serial_port.hpp"
 #include "mmeloc/radar_driver/driver_config.hpp"
@@ -96,7 +96,11 @@ int main(int argc, char** argv) {
       }
     }
 
-    mdds::Participant participant(dds_cfg.participant("radar-driver"));
+    // Publishes small samples only: a small shared-memory segment (Fast DDS keeps all of it
+    // resident).
+    auto participant_config = dds_cfg.participant("radar-driver");
+    participant_config.shm_segment_bytes = mdds::kSmallShmSegmentBytes;
+    mdds::Participant participant(participant_config);
     auto writer = participant.make_writer<msg::RadarScanPubSubType>(
         mdds::topics::kRadar, mdds::profiles::kSensorStream, partition);
     mdds::HealthPublisher health(participant,
@@ -156,21 +160,9 @@ int main(int argc, char** argv) {
       std::vector<rd::PointLabel> labels;
       while (!stopped && sim.next(frame, labels)) publish(frame, true);
     } else if (source == rd::RadarSourceKind::kDca1000) {
-      rd::Dca1000Reader reader(cfg.dca1000.file, rd::dca1000_layout(chirp));
-      rd::FmcwProcessor chain(chirp, calibration.radar, rd::load_processing_params(cfg.processing));
-      rd::RadarCube cube(chain.input_shape());
-      const auto period_ns = static_cast<std::int64_t>(std::llround(chirp.frame_period_s * 1e9));
-      std::int64_t k = 0;
-      while (!stopped) {
-        if (!reader.read_frame(cube)) {
-          if (!cfg.dca1000.loop || reader.num_frames() == 0) break;
-          reader.seek_frame(0);
-          continue;
-        }
-        cube.stamp_ns = k++ * period_ns;  // a capture has no clock: frame index x period
-        chain.process(cube, frame);
-        publish(frame, true);
-      }
+      rd::Dca1000Source capture(cfg.dca1000.file, chirp, calibration.radar,
+                                rd::load_processing_params(cfg.processing), cfg.dca1000.loop);
+      while (!stopped && capture.next(frame)) publish(frame, true);
     } else {
       // TI demo UART stream: a capture file (replayed as fast as it parses; its frames carry no
       // host time, so they are stamped on arrival here) or the live data port.

@@ -36,6 +36,7 @@ mdds::ParticipantConfig airport_participant(const mdds::NodeDdsConfig& dds,
                                             const std::string& name) {
   mdds::ParticipantConfig p = dds.participant(name);
   p.name = "airport/" + name;
+  p.shm_segment_bytes = mdds::kSmallShmSegmentBytes;  // it reads; it publishes only its health
   if (p.security) {
     p.security = mdds::SecurityFiles::in_directory(dds.security_dir, "airport", "recorder");
   }

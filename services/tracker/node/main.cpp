@@ -18,11 +18,14 @@
 #include "mmeloc/stats/stats.hpp"
 #include "mmeloc/tracker/cct.hpp"
 #include "mmeloc/tracker/params.hpp"
+#include "mmeloc/tracker/scan_reorder.hpp"
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <limits>
+#include <optional>
 #include <cstdio>
 #include <mutex>
 
@@ -58,7 +61,11 @@ int main(int argc, char** argv) {
     std::mutex cct_mutex;  // the event and radar callbacks run on different DDS threads
     std::atomic<std::uint64_t> measurements{0};
 
-    mdds::Participant participant(dds_cfg.participant("tracker"));
+    // Publishes small samples only: a small shared-memory segment (Fast DDS keeps all of it
+    // resident).
+    auto participant_config = dds_cfg.participant("tracker");
+    participant_config.shm_segment_bytes = mdds::kSmallShmSegmentBytes;
+    mdds::Participant participant(participant_config);
     auto measurement_writer = participant.make_writer<msg::DroneMeasurementPubSubType>(
         mdds::topics::kDroneMeasurement, mdds::profiles::kEstimate, partition);
     auto tracks_writer = participant.make_writer<msg::ObjectTrackArrayPubSubType>(
@@ -81,12 +88,35 @@ int main(int argc, char** argv) {
     };
 
     std::vector<event_driver::Event> events;
-    std::vector<radar_driver::RadarPoint> points;
+    // Scans wait here for the slices of their time (caller holds cct_mutex); see scan_reorder.hpp.
+    struct HeldScan {
+      std::int64_t stamp_ns;
+      std::vector<radar_driver::RadarPoint> points;
+      msg::Header header;
+      std::int64_t t_in;
+    };
+    tracker::ScanReorderBuffer<HeldScan> held_scans(
+        static_cast<std::int64_t>(params.input.radar_hold_ms * 1e6));
+    std::optional<std::int64_t> last_slice_end_ns;
+    std::optional<std::int64_t> last_packet_arrival_ns;  // host time
+    std::optional<std::int64_t> first_scan_arrival_ns;   // host time, before any packet
+    const auto event_timeout_ns = static_cast<std::int64_t>(params.input.event_timeout_ms * 1e6);
+    auto events_stalled = [&](std::int64_t now_ns) {
+      return last_packet_arrival_ns && now_ns - *last_packet_arrival_ns >= event_timeout_ns;
+    };
+    auto take_scan = [&](HeldScan&& h) {
+      // A measurement from radar alone comes only while the events are silent.
+      const auto m = cct.feed_radar(h.stamp_ns, h.points);
+      if (m) publish(*m, h.header, h.t_in);
+    };
     auto events_reader = participant.make_reader<msg::EventPacketPubSubType>(
         mdds::topics::kEvents, mdds::profiles::kSensorStreamLarge, partition,
         [&](const msg::EventPacket& packet, const mdds::SampleMeta&) {
           const std::int64_t t_in = stats::monotonic_ns();
           std::lock_guard lock(cct_mutex);
+          held_scans.release(packet.slice_end_ns(), false, t_in, take_scan);
+          last_slice_end_ns = packet.slice_end_ns();
+          last_packet_arrival_ns = t_in;
           tracker::from_msg(packet, events);
           const auto m = cct.feed_events(events, packet.slice_end_ns());
           if (m) publish(*m, packet.header(), t_in);
@@ -102,10 +132,16 @@ int main(int argc, char** argv) {
         [&](const msg::RadarScan& scan, const mdds::SampleMeta&) {
           const std::int64_t t_in = stats::monotonic_ns();
           std::lock_guard lock(cct_mutex);
-          tracker::from_msg(scan, points);
-          // A measurement from radar alone comes only while the events are silent.
-          const auto m = cct.feed_radar(scan.header().stamp_ns(), points);
-          if (m) publish(*m, scan.header(), t_in);
+          HeldScan h{scan.header().stamp_ns(), {}, scan.header(), t_in};
+          tracker::from_msg(scan, h.points);
+          held_scans.push(h.stamp_ns, t_in, std::move(h));
+          // Before the first packet the camera may not exist at all: CCT then tracks on radar
+          // once a slice timeout has passed since the first scan, as if stalled.
+          if (!last_packet_arrival_ns && !first_scan_arrival_ns) first_scan_arrival_ns = t_in;
+          const bool stalled =
+              last_packet_arrival_ns ? events_stalled(t_in)
+                                     : t_in - *first_scan_arrival_ns >= event_timeout_ns;
+          held_scans.release(last_slice_end_ns, stalled, t_in, take_scan);
         });
 
     mdds::HealthPublisher health(participant,
@@ -117,6 +153,11 @@ int main(int argc, char** argv) {
     health.add_output(measurement_writer);
     health.add_output(tracks_writer);
     health.add_counter("measurements", [&] { return measurements.load(); });
+    // Scans that waited the whole radar_hold_ms: the events were silent or far behind.
+    health.add_counter("radar_scans_hold_expired", [&] {
+      std::lock_guard lock(cct_mutex);
+      return held_scans.released_by_timeout();
+    });
     // Bad input the core skipped, per kind (tracking goes on with what is left).
     auto core_counter = [&](std::uint64_t tracker::Counters::*field) {
       return [&cct, &cct_mutex, field] {
@@ -148,6 +189,11 @@ int main(int argc, char** argv) {
     spdlog::info("tracker: pad {} running", dds_cfg.pad_id);
 
     shutdown.wait();
+    {
+      // Scans still waiting for their slices go to CCT before the end (none is dropped).
+      std::lock_guard lock(cct_mutex);
+      held_scans.release(std::nullopt, true, std::numeric_limits<std::int64_t>::max(), take_scan);
+    }
     health.stop();
     std::printf("tracker: %llu event packets and %llu radar scans in, %llu measurements out\n",
                 static_cast<unsigned long long>(events_reader.counters().received),

@@ -6,6 +6,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <mmeloc/dds/health_publisher.hpp>
 #include <mmeloc/dds/participant.hpp>
 #include <mmeloc/dds/partition.hpp>
@@ -50,6 +53,59 @@ std::string error_of(F&& f) {
     return e.what();
   }
   return "";
+}
+
+// [B] size of every Fast DDS shared-memory segment this process maps (its participants' own and
+// the ones of participants it reads from), by file, from /proc/self/maps; port queues excluded.
+std::map<std::string, std::uint64_t> mapped_shm_segments() {
+  std::map<std::string, std::uint64_t> bytes;
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    const auto at = line.find("/dev/shm/fastrtps_");
+    if (at == std::string::npos || line.find("fastrtps_port", at) != std::string::npos) continue;
+    std::istringstream range(line.substr(0, line.find(' ')));
+    std::uint64_t begin = 0, end = 0;
+    char dash = 0;
+    range >> std::hex >> begin >> dash >> end;
+    bytes[line.substr(at)] += end - begin;
+  }
+  return bytes;
+}
+
+TEST_F(ParticipantTest, SmallShmSegmentIsTheOnlyOneMappedForASmallPublisher) {
+  // GIVEN a participant with the profile's segment (64 MiB) and one asking for the small one
+  const auto before = mapped_shm_segments();
+  Participant large(config());
+  const auto with_large = mapped_shm_segments();
+  ParticipantConfig small_config = config();
+  small_config.shm_segment_bytes = kSmallShmSegmentBytes;
+  Participant small(small_config);
+  const auto with_both = mapped_shm_segments();
+
+  // THEN each maps one segment of its own, of its size (plus the segment's bookkeeping)
+  std::uint64_t large_bytes = 0, small_bytes = 0;
+  for (const auto& [file, n] : with_large) {
+    if (!before.count(file)) large_bytes = n;
+  }
+  for (const auto& [file, n] : with_both) {
+    if (!with_large.count(file)) small_bytes = n;
+  }
+  EXPECT_GE(large_bytes, 64ull << 20);
+  EXPECT_GE(small_bytes, std::uint64_t{kSmallShmSegmentBytes});
+  EXPECT_LT(small_bytes, 2ull * kSmallShmSegmentBytes);
+
+  // AND the small publisher still delivers to a reader of the large one
+  auto writer = small.make_writer<msg::DroneLocationPubSubType>(
+      topic(topics::kDroneLocation), profiles::kEstimate, pad_partition("A"));
+  auto reader = large.make_reader<msg::DroneLocationPubSubType>(
+      topic(topics::kDroneLocation), profiles::kEstimate, pad_partition("A"));
+  ASSERT_TRUE(writer.wait_for_matched(1, 10s));
+  ASSERT_TRUE(writer.publish(probe::make_drone_location("A", 7)));
+  ASSERT_TRUE(reader.wait_for_data(5s));
+  msg::DroneLocation sample;
+  ASSERT_TRUE(reader.take(sample));
+  EXPECT_EQ(sample, probe::make_drone_location("A", 7));
 }
 
 TEST_F(ParticipantTest, ErrorsNameTheMissingFileOrProfile) {

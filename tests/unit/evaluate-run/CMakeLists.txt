@@ -3,7 +3,7 @@
 # method-name errors).
 mmeloc_add_unit_test(NAME test_evaluate_run
   SOURCES test_run.cpp test_cli.cpp test_report.cpp
-  LINK mmeloc::evaluate_report mmeloc::evaluate_run
+  LINK mmeloc::evaluate_report mmeloc::evaluate_run mmeloc::test_support
   LABEL unit
   TIMEOUT 120)
 target_compile_definitions(test_evaluate_run PRIVATE

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "mmeloc/test_support/run_command.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -19,17 +21,9 @@ fs::path scratch(const std::string& name) {
   return dir / name;
 }
 int run_tool(const std::string& args, const fs::path& output) {
-  const std::string cmd =
-      std::string(MMELOC_EVALUATE_TOOL) + " " + args + " > " + output.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return mmeloc::test_support::run_program(MMELOC_EVALUATE_TOOL, args, output);
 }
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const fs::path& p) { return mmeloc::test_support::read_text(p); }
 }  // namespace
 
 TEST(EvaluateRunCli, GivenAnUnknownMethodThenExitCodeTwoAndTheMessageNamesIt) {

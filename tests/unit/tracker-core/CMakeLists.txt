@@ -10,6 +10,7 @@ mmeloc_add_unit_test(NAME test_tracker_core
     test_structure.cpp
     test_landing_selector.cpp
     test_cct.cpp
+    test_scan_reorder.cpp
   LINK mmeloc::tracker_core
   LABEL unit
   TIMEOUT 300)

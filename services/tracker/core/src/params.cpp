@@ -104,6 +104,7 @@ Params parse_params(const config::Reader& r) {
   p.input.clock_reset_ms = in.required<double>("clock_reset_ms", {1.0, 1e7}, "ms");
   p.input.event_timeout_ms = in.required<double>("event_timeout_ms", {0.1, 60'000.0}, "ms");
   p.input.radar_only_gate_m = in.required<double>("radar_only_gate_m", {0.01, 100.0}, "m");
+  p.input.radar_hold_ms = in.optional<double>("radar_hold_ms", p.input.radar_hold_ms, {0.0, 10'000.0});
   if (p.input.clock_reset_ms * 1000.0 <= static_cast<double>(p.input.reorder_tolerance_us)) {
     in.fail("clock_reset_ms", "must be longer than reorder_tolerance_us");
   }

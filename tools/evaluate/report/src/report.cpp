@@ -124,8 +124,9 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
   s += "- **Latency**: wall time on this machine from the start of processing the slice or "
        "scan that triggered an output to the output (CCT + the method; predictions excluded). "
        "It is compute time only, in one process: no sensor readout, driver, DDS transport or "
-       "scheduling delay, which the over-DDS run (not built yet) measures. The paper's figures "
-       "are end-to-end.\n";
+       "scheduling delay: `mmeloc-evaluate recording` measures those on the recording of a "
+       "real-time run over DDS (the main job ends with it; `tools/evaluate/README.md`). The "
+       "paper's figures are end-to-end.\n";
   s += "- **cores**: CCT + the method's processing time per simulated second (simulators "
        "excluded), i.e. the share of one core needed to keep up in real time; the machine is a "
        "2-core box shared with other builds, so timings are conservative.\n";
@@ -208,9 +209,7 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
            {"cct-only", {}}},
           "The paper gives mmE-Loc's 0.135 m and its margins over mDrone, EventDodge-S, "
           "EventDodge-D and milliEye (39.2 %, 56.0 %, 43.8 %, 31.8 %); the baselines' paper "
-          "values are 0.135 / (1 - margin). `docs/status.md`: on the simulated outdoor default "
-          "the camera makes ~22 M ev/s and CCT does not find the drone, so the CCT-based methods "
-          "have few or no outputs here.");
+          "values are 0.135 / (1 - margin).");
 
   // Fig. 15: latency.
   if (const RunResult* r = find_run(runs, "indoor_default")) {
@@ -355,7 +354,8 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
   }
   s += "\nPaper: 5.12 ms end-to-end, CPU below 18 % (7.47 % mean), 115 MB. The RSS is that of the "
        "evaluation process (both simulators, every method and the stored trajectories), an upper "
-       "bound for CCT + GAJO; the services' own figures need the over-DDS run.\n\n";
+       "bound for CCT + GAJO; the services' own figures come from the recording of a real-time "
+       "run (`mmeloc-evaluate recording`, README \"Measured figures\").\n\n";
 
   // Goals of the issue.
   s += "## The issue's goals\n\n";
@@ -402,7 +402,8 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
                        mm->updates_per_s >= 1000 ? "met" : "not met", mm->updates_per_s);
     }
     s += "- Latency over DDS (p50 <= 1 ms, p99 <= 2 ms), CPU and memory of the services: not "
-         "measured here (needs the over-DDS run).\n\n";
+         "measured in one process; `mmeloc-evaluate recording` measures them on the main job's "
+         "recording and says which goals are met (README \"Measured figures\").\n\n";
   }
 
   // Where mmE-Loc misses the robustness goal, with what CCT saw there.

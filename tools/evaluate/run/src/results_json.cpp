@@ -57,6 +57,12 @@ nlohmann::json run_json(const RunResult& r) {
                 {"warmup_s", r.cct.warmup_s}};
   } else {
     j["cct"] = nullptr;
+    if (!r.cct.unavailable_reason.empty()) j["cct_unavailable"] = r.cct.unavailable_reason;
+  }
+  if (!r.files.empty()) {
+    nlohmann::json files = nlohmann::json::object();
+    for (const auto& [role, path] : r.files) files[role] = path;
+    j["files"] = std::move(files);
   }
   j["wall_s"] = r.wall_s;
   j["rss_mb"] = r.rss_mb;
@@ -66,21 +72,24 @@ nlohmann::json run_json(const RunResult& r) {
   return j;
 }
 
-nlohmann::json results_json(const std::vector<RunResult>& runs) {
+nlohmann::json results_json(const std::vector<RunResult>& runs, const std::string& source) {
   nlohmann::json j;
   j["version"] = kRunJsonVersion;
-  j["source"] = "in-process simulator (mmeloc-evaluate)";
+  j["source"] = source;
   j["runs"] = nlohmann::json::array();
   for (const auto& r : runs) j["runs"].push_back(run_json(r));
   return j;
 }
 
 std::string format_table(const RunResult& r) {
-  std::string s = fmt::format(
-      "scenario {} ({:.1f} s from {:.2f} s{}, seed {}): {} slices, {} scans, {} events, {} radar "
-      "points, {} CCT measurements\n",
-      r.scenario, r.seconds, r.start_s, r.in_view ? ", drone in view" : "", r.seed, r.slices,
-      r.scans, r.events, r.radar_points, r.measurements);
+  std::string s =
+      r.files.empty()
+          ? fmt::format("scenario {} ({:.1f} s from {:.2f} s{}, seed {}): ", r.scenario, r.seconds,
+                        r.start_s, r.in_view ? ", drone in view" : "", r.seed)
+          : fmt::format("files {} ({:.3f} s from {:.6f} s on the pad clock): ", r.scenario,
+                        r.seconds, r.start_s);
+  s += fmt::format("{} slices, {} scans, {} events, {} radar points, {} CCT measurements\n",
+                   r.slices, r.scans, r.events, r.radar_points, r.measurements);
   s += fmt::format(
       "{:<13} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9} {:>8} {:>8} {:>6}\n", "method",
       "scored", "mean_m", "med_m", "p90_m", "max_m", "x_m", "y_m", "z_m", "upd/s", "lat50ms",
@@ -99,9 +108,11 @@ std::string format_table(const RunResult& r) {
         "{:.2f} % precision {:.2f} %\n",
         r.cct.warmup_s, 100 * r.cct.event_recall, 100 * r.cct.event_precision,
         100 * r.cct.radar_recall, 100 * r.cct.radar_precision);
+  } else if (!r.cct.unavailable_reason.empty()) {
+    s += fmt::format("CCT recall / precision: not available ({})\n", r.cct.unavailable_reason);
   }
-  s += fmt::format("wall {:.1f} s, peak RSS {:.0f} MiB (whole process, simulators included)\n",
-                   r.wall_s, r.rss_mb);
+  s += fmt::format("wall {:.1f} s, peak RSS {:.0f} MiB (whole process, {} included)\n", r.wall_s,
+                   r.rss_mb, r.files.empty() ? "simulators" : "file decoding");
   return s;
 }
 

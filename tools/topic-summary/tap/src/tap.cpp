@@ -129,7 +129,8 @@ dds::ParticipantConfig monitor_participant(const std::string& qos_file, const st
                            .profile = profile,
                            .domain_id = domain,
                            .name = "airport/monitor",
-                           .security = std::nullopt};
+                           .security = std::nullopt,
+                           .shm_segment_bytes = dds::kSmallShmSegmentBytes};  // reads only
   if (!security_dir.empty()) {
     if (!std::filesystem::is_directory(security_dir)) {
       throw std::invalid_argument("security folder '" + security_dir +

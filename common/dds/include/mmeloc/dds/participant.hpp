@@ -70,8 +70,17 @@ struct ParticipantConfig {
   std::string name;  ///< participant name seen in discovery (e.g. "A/tracker"); empty = profile's
   /// Set: the participant authenticates, is access-controlled and encrypts as the governance
   /// says; a missing or unreadable file is an error naming it (the node refuses to start).
-  std::optional<SecurityFiles> security;
+  std::optional<SecurityFiles> security = std::nullopt;
+  /// [B] this participant's shared-memory segment, which holds its outgoing samples for the
+  /// readers on its host; 0 = the profile's (64 MiB in the shipped QoS file, sized for
+  /// EventPackets). Fast DDS keeps the whole segment resident, so a participant that publishes
+  /// only small samples asks for kSmallShmSegmentBytes instead.
+  std::uint32_t shm_segment_bytes = 0;
 };
+
+/// [B] Shared-memory segment of a participant whose samples are small (estimates, radar scans,
+/// IMU, health: at most a few kB, writer depth <= 8): 8 MiB holds thousands in flight.
+inline constexpr std::uint32_t kSmallShmSegmentBytes = 8u << 20;
 
 /// Delivery details of one received sample.
 struct SampleMeta {

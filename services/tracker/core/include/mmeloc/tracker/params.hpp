@@ -140,6 +140,9 @@ struct InputParams {
   std::int64_t slice_tolerance_us = 1000;   ///< [us] events later than slice end + this: skipped
   double clock_reset_ms = 1000.0;           ///< [ms] time jumping back further resets the tracker
   double event_timeout_ms = 50.0;  ///< [ms] no slice for this long: events silent, radar-only
+  /// [ms] the node holds a radar scan until a slice of its time has been taken, or the event
+  /// stream stalls, at most this long (ScanReorderBuffer): over DDS the slices lag the scans.
+  double radar_hold_ms = 2000.0;
   double radar_only_gate_m = 0.5;  ///< [m] radar-only tracking: points this near the last
                                    ///< drone position (plus its motion) are the drone
 };

@@ -21,11 +21,17 @@ inline constexpr int kRunJsonVersion = 1;
 nlohmann::json method_json(const MethodResult& m, const RunResult& run);
 
 /// One run: scenario, scenario_file, seconds, start_s, seed, inputs {slices, scans, events,
-/// radar_points, measurements, imu_samples}, cct {...}, wall_s, rss_mb, methods {name: ...}.
+/// radar_points, measurements, imu_samples}, cct {...} (null when not available, with
+/// cct_unavailable giving the reason when there is one), files {role: path} (file runs only),
+/// wall_s, rss_mb, methods {name: ...}.
 nlohmann::json run_json(const RunResult& run);
 
+inline constexpr const char* kSimulatorSource = "in-process simulator (mmeloc-evaluate)";
+inline constexpr const char* kFilesSource = "files (mmeloc-evaluate files)";
+
 /// A whole document: {"version", "source", "runs": [run_json...]}.
-nlohmann::json results_json(const std::vector<RunResult>& runs);
+nlohmann::json results_json(const std::vector<RunResult>& runs,
+                            const std::string& source = kSimulatorSource);
 
 /// A fixed-width text table of a run (one line per method), for the terminal.
 std::string format_table(const RunResult& run);

@@ -3,7 +3,8 @@
 /// The in-process, deterministic evaluation (issue 8, paper §6): one scenario file, seed and span
 /// through the simulated sensors (tracker_eval::simulate_inputs: the event slices and radar scans
 /// exactly as the tracker node receives them), CCT, and every selected method on the same data,
-/// each output aligned to the scenario's ground truth by its own stamp.
+/// each output aligned to the scenario's ground truth by its own stamp. run() is the simulator
+/// source of the method engine (engine.hpp); run_files() (tools/evaluate/files) is the other.
 ///
 /// Methods (by name, see method_names()):
 ///  - `mmeloc`       CCT + GAJO, motion-aware adaptive window on (optimizer.yaml as shipped);
@@ -33,6 +34,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "mmeloc/evaluation/metrics.hpp"
@@ -49,6 +51,9 @@ bool is_method(std::string_view name);
 /// Splits "a,b,c" (spaces ignored) into method names; "all" gives every method. Throws
 /// std::invalid_argument naming the unknown name and listing the valid ones.
 std::vector<std::string> parse_methods(std::string_view csv);
+/// `names` checked (each a method name; std::invalid_argument naming the unknown one and listing
+/// the valid ones) and without repeats, in their order; throws when empty.
+std::vector<std::string> validated_methods(const std::vector<std::string>& names);
 /// True when the method's input is CCT's output (every method but radar-only).
 bool uses_cct(std::string_view name);
 
@@ -115,6 +120,9 @@ struct MethodResult {
 /// (Fig. 2c), per modality.
 struct CctStats {
   bool available = false;
+  /// Why the figures are not available when they cannot be (files carry no labels); empty
+  /// when they were simply not asked for.
+  std::string unavailable_reason;
   double warmup_s = 0.0;  ///< [s] excluded from the figures
   double event_recall = 0, event_precision = 0, radar_recall = 0, radar_precision = 0;
   double event_filter_recall = 0, event_filter_precision = 0;
@@ -135,7 +143,10 @@ struct RunResult {
   std::uint64_t imu_samples = 0;      ///< fed to each GAJO
   std::vector<MethodResult> methods;  ///< in the order of RunOptions::methods
   CctStats cct;
-  evaluation::Trajectory truth;  ///< ground truth in W at truth_rate_hz over the span
+  evaluation::Trajectory truth;  ///< ground truth in W (simulator: at truth_rate_hz over the span)
+  /// Input files by role ("events", "radar_uart", "truth", ...) for runs on files; empty for the
+  /// simulator.
+  std::vector<std::pair<std::string, std::string>> files;
   double rss_mb = 0.0;           ///< [MiB] peak resident memory of this process so far
   double wall_s = 0.0;           ///< [s] wall time of the whole run (simulators included)
 

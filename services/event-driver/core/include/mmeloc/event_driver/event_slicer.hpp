@@ -1,8 +1,9 @@
 #pragma once
 // Cuts a time-ordered event stream into fixed slices [k T, (k+1) T) of sensor time, as the
-// EventPacket topic carries them. DDS-free; the node feeds it from a file decoder and publishes
-// each completed slice. A slice with no events is still emitted (the tracker's clock advances and
-// a silent camera is visible as empty packets).
+// EventPacket topic carries them. DDS-free: the event-driver node feeds it from a file decoder and
+// publishes each completed slice, and mmeloc-evaluate slices event files with it the same way. A
+// slice with no events is still emitted (the tracker's clock advances and a silent camera is
+// visible as empty packets).
 
 #include "mmeloc/event_driver/event.hpp"
 
