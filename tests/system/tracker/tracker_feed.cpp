@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   std::string scenario = "config/scenarios/indoor_default.yaml";
   int domain = 0;
   double seconds = 1.0, wait_s = 10.0, settle_s = 1.0, tolerance_px = 3.0, min_fraction = 0.8;
+  double radar_lead_ms = 0.0, min_radar_fraction = 0.0;
   cli.add_option("--pad", pad, "pad id");
   cli.add_option("--domain", domain, "DDS domain id");
   cli.add_option("--participant-profile", profile, "participant profile");
@@ -59,6 +60,12 @@ int main(int argc, char** argv) {
   cli.add_option("--tolerance-px", tolerance_px, "[px] largest median box-centre error");
   cli.add_option("--min-fraction", min_fraction, "smallest share of slices with output");
   cli.add_option("--wait", wait_s, "[s] to wait for the tracker to match");
+  cli.add_option("--radar-lead-ms", radar_lead_ms,
+                 "[ms] publish each scan this long before the slices of its time (a camera "
+                 "path behind the radar's, as over DDS on a loaded pad computer)");
+  cli.add_option("--min-radar-fraction", min_radar_fraction,
+                 "smallest share of measurements with a current radar observation; with it, no "
+                 "measurement may be radar-only while the slices flow");
   cli.add_option("--settle", settle_s, "[s] pause after matching (discovery of the far side)");
   CLI11_PARSE(cli, argc, argv);
   try {
@@ -88,6 +95,16 @@ int main(int argc, char** argv) {
           items.emplace_back(Scan{stamp, {pts.begin(), pts.end()}});
         });
     const te::DroneTruth truth(o);
+    // With a lead, each scan moves ahead of the slices: every item is published at its due
+    // sensor time (a slice at its end, a scan at its stamp minus the lead), paced from the first.
+    auto due_us = [&](const std::variant<Slice, Scan>& item) -> double {
+      if (const auto* sl = std::get_if<Slice>(&item)) return static_cast<double>(sl->end_us);
+      return static_cast<double>(std::get<Scan>(item).stamp_ns) * 1e-3 - radar_lead_ms * 1e3;
+    };
+    if (radar_lead_ms > 0) {
+      std::stable_sort(items.begin(), items.end(),
+                       [&](const auto& a, const auto& b) { return due_us(a) < due_us(b); });
+    }
 
     const std::string partition = mdds::pad_partition(pad);
     mdds::Participant participant(
@@ -136,10 +153,16 @@ int main(int argc, char** argv) {
     msg::RadarScan scan;
     std::uint64_t event_seq = 0, radar_seq = 0, slices = 0;
     auto next = std::chrono::steady_clock::now();
+    const auto start = next;
+    const double first_due_us = items.empty() ? 0.0 : due_us(items.front());
     for (const auto& item : items) {
+      if (radar_lead_ms > 0) {
+        std::this_thread::sleep_until(
+            start + std::chrono::microseconds(std::llround(due_us(item) - first_due_us)));
+      }
       if (const auto* s = std::get_if<Slice>(&item)) {
         next += std::chrono::microseconds(s->end_us - s->begin_us);
-        std::this_thread::sleep_until(next);
+        if (radar_lead_ms <= 0) std::this_thread::sleep_until(next);
         packet.header().pad_id(pad);
         packet.header().frame_id("E");
         packet.header().stamp_ns(s->end_us * 1000);
@@ -178,8 +201,12 @@ int main(int argc, char** argv) {
     std::lock_guard lock(mutex);
     std::vector<double> errors;
     std::vector<std::uint32_t> ids;
-    std::uint64_t invalid = 0;
+    std::uint64_t invalid = 0, radar_current = 0, radar_only = 0;
     for (const auto& m : measurements) {
+      if ((m.flags() & msg::MEASUREMENT_RADAR_VALID) && !(m.flags() & msg::MEASUREMENT_RADAR_STALE)) {
+        ++radar_current;
+      }
+      if (m.flags() & msg::MEASUREMENT_RADAR_ONLY) ++radar_only;
       if (std::find(ids.begin(), ids.end(), m.track_id()) == ids.end()) ids.push_back(m.track_id());
       if ((m.flags() & (msg::MEASUREMENT_EVENT_VALID | msg::MEASUREMENT_RADAR_VALID)) == 0) ++invalid;
       if (!(m.flags() & msg::MEASUREMENT_EVENT_VALID)) continue;
@@ -191,11 +218,12 @@ int main(int argc, char** argv) {
     std::printf(
         "tracker-feed: %s from %.2f s: %llu slices published, %zu measurements (%zu track ids), "
         "box error median %.2f px p90 %.2f px; %llu track arrays, landing track on the drone in "
-        "%llu of %llu\n",
+        "%llu of %llu; %llu with a current radar observation, %llu radar-only\n",
         scenario.c_str(), o.start_s, static_cast<unsigned long long>(slices), measurements.size(),
         ids.size(), d.median, d.p90, static_cast<unsigned long long>(track_arrays),
         static_cast<unsigned long long>(landing_on_drone),
-        static_cast<unsigned long long>(landing_seen));
+        static_cast<unsigned long long>(landing_seen),
+        static_cast<unsigned long long>(radar_current), static_cast<unsigned long long>(radar_only));
     bool ok = true;
     auto check = [&](bool c, const char* what) {
       if (!c) std::fprintf(stderr, "tracker-feed: FAILED: %s\n", what);
@@ -209,6 +237,12 @@ int main(int argc, char** argv) {
     check(landing_seen > 0 &&
               static_cast<double>(landing_on_drone) >= min_fraction * static_cast<double>(landing_seen),
           "landing track on the drone");
+    if (min_radar_fraction > 0) {
+      check(static_cast<double>(radar_current) >=
+                min_radar_fraction * static_cast<double>(measurements.size()),
+            "measurements with a current radar observation");
+      check(radar_only == 0, "no radar-only measurement while the slices flow");
+    }
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tracker-feed: %s\n", e.what());

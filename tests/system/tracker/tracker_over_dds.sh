@@ -5,8 +5,10 @@
 # THEN the helper gets DroneMeasurements for >= 80 % of the slices under one track id, their box
 #      centres within 3 px (median) of the drone's true image centre, and ObjectTrackArrays whose
 #      landing track sits on the drone (its exit code); the tracker, stopped by SIGTERM, exits 0.
+# Usage: tracker_over_dds.sh BUILD_DIR [mmeloc-test-tracker-feed options, default: 1 s, 3 px, 0.8]
 set -euo pipefail
 bin=$1
+shift
 domain=$(( ($$ % 150) + 60 ))
 tmp=$(mktemp -d)
 trk_pid=""
@@ -28,9 +30,9 @@ YAML
   --domain "$domain" > "$tmp/tracker.out" 2> "$tmp/tracker.err" &
 trk_pid=$!
 feed_rc=0
+[ $# -gt 0 ] || set -- --seconds 1.0 --tolerance-px 3 --min-fraction 0.8
 "$bin/tests/system/tracker/mmeloc-test-tracker-feed" --pad T5 --domain "$domain" \
-  --participant-profile mmeloc_participant_local --seconds 1.0 --tolerance-px 3 \
-  --min-fraction 0.8 || feed_rc=$?
+  --participant-profile mmeloc_participant_local "$@" || feed_rc=$?
 kill -TERM "$trk_pid"
 trk_rc=0
 wait "$trk_pid" || trk_rc=$?
