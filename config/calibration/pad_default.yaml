@@ -33,3 +33,18 @@ radar_antenna:
 T_WE:
   rotation_wxyz: [1.0, 0.0, 0.0, 0.0]
   translation_m: [0.0, 0.0, 0.05]
+# A second EVK4 HD 20 cm along the first camera's -x (the radar sits on its +x), axes parallel:
+# only the evaluation's stereo baseline (EventDodge-D, `mmeloc-evaluate ... event-stereo`)
+# simulates and uses it; the services use the first camera. Optional key.
+second_camera:
+  camera:
+    width: 1280
+    height: 720
+    fx: 1471.90
+    fy: 1471.90
+    cx: 640.0
+    cy: 360.0
+    distortion_k1_k2_p1_p2_k3: [0.0, 0.0, 0.0, 0.0, 0.0]
+  T_EE2:                      # p_E = T_EE2 p_E2: the second camera's pose in the first's frame
+    rotation_wxyz: [1.0, 0.0, 0.0, 0.0]
+    translation_m: [-0.20, 0.0, 0.0]

@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
     run->add_option("--scenario", scenario, "scenario file or shipped scenario name");
     run->add_option("--method,--methods", methods_csv,
                     "comma-separated methods (mmeloc, mmeloc-fixed, batch-graph, ekf, cct-only, "
-                    "event-mono, radar-only) or all");
+                    "gajo-no-cct, event-mono, event-stereo, radar-only) or all");
     run->add_option("--seconds", ro.seconds, "simulated span [s]")->check(CLI::PositiveNumber);
     run->add_option("--start", ro.start_s, "scenario time of the first slice [s]")
         ->check(CLI::NonNegativeNumber);
@@ -119,7 +119,9 @@ int main(int argc, char** argv) {
     files_cmd
         ->add_option("--seconds", fo.seconds, "evaluate only this span from the first slice [s]")
         ->check(CLI::NonNegativeNumber);
-    files_cmd->add_option("--method,--methods", files_methods, "comma-separated methods, or all");
+    files_cmd->add_option("--method,--methods", files_methods,
+                          "comma-separated methods, or all (every one but event-stereo, which "
+                          "needs a second camera)");
     files_cmd->add_option("--drone-extent", drone_extent,
                           "event-mono: the drone's extent X,Y along the image axes [m]");
     files_cmd->add_option("--drone-type", fo.drone_type,
@@ -166,6 +168,10 @@ int main(int argc, char** argv) {
       ro.methods = evaluate::parse_methods(methods_csv);
       so.methods = evaluate::parse_methods(suite_methods);
       fo.methods = evaluate::parse_methods(files_methods);
+      if (files_methods.find("all") != std::string::npos) {
+        // A pad's files hold one camera: "all" is what they can run.
+        std::erase(fo.methods, std::string("event-stereo"));
+      }
       if (!drone_extent.empty()) {
         double x = 0, y = 0;
         char comma = 0, extra = 0;

@@ -37,19 +37,24 @@ std::vector<AntennaElement> parse_elements(const config::Reader& r, std::string_
   if (out.empty()) r.fail(key, "expected at least one antenna element");
   return out;
 }
+
+CameraIntrinsics parse_intrinsics(const config::Reader& cam) {
+  CameraIntrinsics k;
+  k.width = cam.required<int>("width", {16, 8192}, "px");
+  k.height = cam.required<int>("height", {16, 8192}, "px");
+  k.fx = cam.required<double>("fx", {1.0, 1e5}, "px");
+  k.fy = cam.required<double>("fy", {1.0, 1e5}, "px");
+  k.cx = cam.required<double>("cx", {0.0, static_cast<double>(k.width)}, "px");
+  k.cy = cam.required<double>("cy", {0.0, static_cast<double>(k.height)}, "px");
+  const auto d = cam.sequence<double>("distortion_k1_k2_p1_p2_k3", 5, {-10.0, 10.0});
+  for (int i = 0; i < 5; ++i) k.distortion[static_cast<std::size_t>(i)] = d[static_cast<std::size_t>(i)];
+  return k;
+}
 }  // namespace
 
 Calibration parse_calibration(const config::Reader& r) {
   Calibration c;
-  const auto cam = r.section("camera");
-  c.camera.width = cam.required<int>("width", {16, 8192}, "px");
-  c.camera.height = cam.required<int>("height", {16, 8192}, "px");
-  c.camera.fx = cam.required<double>("fx", {1.0, 1e5}, "px");
-  c.camera.fy = cam.required<double>("fy", {1.0, 1e5}, "px");
-  c.camera.cx = cam.required<double>("cx", {0.0, static_cast<double>(c.camera.width)}, "px");
-  c.camera.cy = cam.required<double>("cy", {0.0, static_cast<double>(c.camera.height)}, "px");
-  const auto d = cam.sequence<double>("distortion_k1_k2_p1_p2_k3", 5, {-10.0, 10.0});
-  for (int i = 0; i < 5; ++i) c.camera.distortion[static_cast<std::size_t>(i)] = d[static_cast<std::size_t>(i)];
+  c.camera = parse_intrinsics(r.section("camera"));
 
   c.T_ER = parse_transform(r.section("T_ER"));
 
@@ -59,7 +64,24 @@ Calibration parse_calibration(const config::Reader& r) {
   c.radar.rx = parse_elements(radar, "rx");
 
   c.T_WE = parse_transform(r.section("T_WE"));
+
+  if (const auto second = r.optional_section("second_camera")) {
+    SecondCamera s;
+    s.camera = parse_intrinsics(second->section("camera"));
+    s.T_EE2 = parse_transform(second->section("T_EE2"));
+    c.second_camera = s;
+  }
   return c;
+}
+
+std::optional<Calibration> second_camera_view(const Calibration& c) {
+  if (!c.second_camera) return std::nullopt;
+  Calibration v;
+  v.camera = c.second_camera->camera;
+  v.T_ER = c.second_camera->T_EE2.inverse() * c.T_ER;
+  v.radar = c.radar;
+  v.T_WE = c.T_WE * c.second_camera->T_EE2;
+  return v;
 }
 
 Calibration load_calibration(const std::string& file) {

@@ -252,6 +252,36 @@ TEST(EvaluateFilesRoundTrip, GivenEventMonoWithoutTheDroneExtentThenAClearError)
   }
 }
 
+TEST(EvaluateFilesRoundTrip, GivenEventStereoThenRefusedAsFilesHoldOneCamera) {
+  Written w;
+  w.events = "events.raw";
+  w.radar = "radar.uart";
+  w.truth = "truth.tum";
+  ev::FileRunOptions o = file_options(w);
+  o.methods = {"mmeloc", "event-stereo"};
+  try {
+    ev::run_files(o);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("second camera"), std::string::npos) << e.what();
+  }
+}
+
+TEST(EvaluateFilesRoundTrip, GivenAllMethodsOnTheCommandLineThenEveryOneButStereo) {
+  const Written& w = written();
+  const fs::path json = w.dir / "files_all.json", out = w.dir / "files_all.txt";
+  const std::string args = "files --events " + w.events.string() + " --radar-uart " +
+                           w.radar.string() + " --imu " + w.imu.string() + " --truth " +
+                           w.truth.string() + " --radar-offset-s " + std::to_string(w.start_s) +
+                           " --drone-type dji_mini_3_pro --methods all --seconds 0.2 --json " +
+                           json.string();
+  ASSERT_EQ(run_tool(args, out), 0) << read(out);
+  const auto methods = nlohmann::json::parse(read(json))["runs"][0]["methods"];
+  for (const auto& name : ev::method_names()) {
+    EXPECT_EQ(methods.contains(name), name != "event-stereo") << name;
+  }
+}
+
 TEST(EvaluateFilesRoundTrip, GivenTruthOnAnotherClockThenAnErrorSayingSo) {
   const Written& w = written();
   ev::FileRunOptions o = file_options(w);

@@ -45,7 +45,11 @@ ev::RunResult hand_made(const std::string& scenario,
 
 TEST(EvaluateRunReport, GivenRunsThenSourcePaperNumbersAndGoalsAreStated) {
   const std::vector<ev::RunResult> runs{
-      hand_made("indoor_default", {{"mmeloc", 0.04}, {"radar-only", 0.2}, {"event-mono", 0.3}}),
+      hand_made("indoor_default", {{"mmeloc", 0.04},
+                                   {"radar-only", 0.2},
+                                   {"event-mono", 0.3},
+                                   {"event-stereo", 0.1},
+                                   {"gajo-no-cct", 0.08}}),
       hand_made("occlusion_50", {{"mmeloc", 0.09}, {"radar-only", 0.05}})};
   ev::ReportSettings st;
   st.command = "mmeloc-evaluate suite --seconds 1";
@@ -61,6 +65,19 @@ TEST(EvaluateRunReport, GivenRunsThenSourcePaperNumbersAndGoalsAreStated) {
   // Fig. 22: 0.04 against 0.2 and 0.3 is 80 % and 86.7 % lower.
   EXPECT_NE(md.find("+80.0 %"), std::string::npos);
   EXPECT_NE(md.find("+86.7 %"), std::string::npos);
+  // ... and 0.1 (two event cameras) is 60 % higher, the paper's (0.209 - 0.083) / 0.209 = 60.3 %.
+  EXPECT_NE(md.find("| vs two event cameras (`event-stereo`) | +60.0 % | 60.3 % |"),
+            std::string::npos)
+      << md;
+  // Fig. 16's first row: every baseline beside its paper value, EventDodge-D's 0.209 included.
+  EXPECT_NE(md.find("| DJI Mini 3 Pro | `indoor_default` | 0.040 | 0.083 | 0.200 | 0.261 | 0.300 | "
+                    "0.345 | 0.100 | 0.209 |"),
+            std::string::npos)
+      << md;
+  // Fig. 23: GAJO without CCT beside the paper's 0.139 m.
+  EXPECT_NE(md.find("| + event camera with GAJO (no CCT) | `gajo-no-cct` | 0.080 |"),
+            std::string::npos)
+      << md;
   // Goals: indoor 0.04 <= 0.05 met; occlusion_50 at 0.09 > 0.08 not met, and behind radar-only.
   EXPECT_NE(md.find("Indoor default mean error at most 0.05 m: **met** (0.040)"), std::string::npos);
   EXPECT_NE(md.find("**not met** (worst `occlusion_50`, 0.090 m)"), std::string::npos) << md;

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
+#include <utility>
 
 #include "mmeloc/evaluate/results_json.hpp"
 #include "mmeloc/evaluate/run.hpp"
@@ -163,4 +166,76 @@ TEST(EvaluateRunEndToEnd, GivenTheIndoorDefaultThenMmeLocLocatesTheDroneAndRepea
     EXPECT_TRUE(mj.contains(key)) << key;
   }
   EXPECT_EQ(mj.at("mean_error_m").get<double>(), m->error.mean);
+}
+
+// The two baselines added for Figs. 13 and 23 on a second of the indoor default with the drone in
+// view: EventDodge-D (a second simulated camera, triangulated) and GAJO without CCT locate the
+// drone, and a method's results do not depend on which other methods run beside it (each has its
+// own state; the shared CCT is the same).
+TEST(EvaluateRunEndToEnd, GivenStereoAndNoCctAblationThenEachLocatesAloneAsInCompany) {
+  ev::RunOptions o;
+  o.scenario_file = "config/scenarios/indoor_default.yaml";
+  o.seconds = 1.0;
+  o.in_view_margin_px = 50.0;
+  o.cct_stats = false;
+  o.methods = {"mmeloc", "gajo-no-cct", "event-mono", "event-stereo"};
+  const ev::RunResult all = ev::run(o);
+  o.methods = {"event-stereo"};
+  const ev::RunResult stereo = ev::run(o);
+  o.methods = {"gajo-no-cct"};
+  const ev::RunResult no_cct = ev::run(o);
+  ASSERT_TRUE(all.in_view);
+
+  const ev::MethodResult* s = all.find("event-stereo");
+  ASSERT_NE(s, nullptr);
+  EXPECT_GT(s->scored, 500u);  // a box in both cameras in most of the 1000 slices
+  EXPECT_LT(s->error.mean, 0.3);
+  EXPECT_EQ(s->latency.count, s->outputs);  // every stereo output is timed
+  EXPECT_FALSE(ev::uses_cct("gajo-no-cct"));
+  EXPECT_TRUE(ev::uses_cct("event-stereo"));
+
+  const ev::MethodResult* g = all.find("gajo-no-cct");
+  ASSERT_NE(g, nullptr);
+  EXPECT_GT(g->scored, 100u);
+  EXPECT_TRUE(std::isfinite(g->error.mean));
+
+  for (const auto& [alone, name] : {std::pair{&stereo, "event-stereo"}, {&no_cct, "gajo-no-cct"}}) {
+    const ev::MethodResult* a = alone->find(name);
+    const ev::MethodResult* b = all.find(name);
+    ASSERT_NE(a, nullptr);
+    ASSERT_EQ(a->track.size(), b->track.size()) << name;
+    for (std::size_t i = 0; i < a->track.size(); ++i) {
+      ASSERT_EQ(a->track[i].stamp_ns, b->track[i].stamp_ns) << name;
+      ASSERT_EQ(a->track[i].p_W, b->track[i].p_W) << name << " output " << i;
+    }
+  }
+  // Without CCT no measurement comes from the tracker.
+  EXPECT_EQ(no_cct.measurements, 0u);
+}
+
+TEST(EvaluateRunEndToEnd, GivenACalibrationWithoutSecondCameraThenStereoIsRefusedWithTheReason) {
+  // The shipped calibration up to its second_camera section.
+  std::ifstream in("config/calibration/pad_default.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const auto pos = text.find("second_camera:");
+  ASSERT_NE(pos, std::string::npos);
+  text.resize(pos);
+  const std::string path = ::testing::TempDir() + "/one_camera.yaml";
+  std::ofstream(path) << text;
+
+  ev::RunOptions o;
+  o.seconds = 0.05;
+  o.cct_stats = false;
+  o.calibration = path;
+  o.methods = {"event-stereo"};
+  try {
+    ev::run(o);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("second camera"), std::string::npos) << e.what();
+  }
+  o.methods = {"event-mono"};  // one camera is enough for the others
+  EXPECT_NO_THROW(ev::run(o));
 }

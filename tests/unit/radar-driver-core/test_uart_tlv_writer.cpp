@@ -6,6 +6,7 @@
 
 #include "mmeloc/radar_driver/uart_tlv_parser.hpp"
 #include "mmeloc/radar_driver/uart_tlv_writer.hpp"
+#include "mmeloc/test_support/radar_point.hpp"
 #include "uart_bytes.hpp"
 
 using namespace mmeloc::radar_driver;
@@ -13,12 +14,7 @@ using namespace mmeloc::radar_driver;
 namespace {
 
 RadarPoint point(float x, float y, float z, float doppler, float snr, float noise) {
-  RadarPoint p;
-  p.x = x;
-  p.y = y;
-  p.z = z;
-  p.range = std::sqrt(x * x + y * y + z * z);
-  p.doppler = doppler;
+  RadarPoint p = mmeloc::test_support::radar_point(x, y, z, doppler);
   p.snr_db = snr;
   p.noise_db = noise;
   return p;

@@ -9,6 +9,7 @@
 #include <mmeloc/geometry/direction.hpp>
 #include <vector>
 
+#include "mmeloc/test_support/radar_point.hpp"
 #include "mmeloc/tracker/radar_model.hpp"
 
 using mmeloc::radar_driver::RadarPoint;
@@ -21,14 +22,9 @@ using mmeloc::tracker::RadarTrackingModel;
 namespace {
 constexpr std::int64_t kMs = 1'000'000;
 
+using mmeloc::test_support::radar_point;
 RadarPoint point(float x, float y, float z, float doppler = 0.0f) {
-  RadarPoint p;
-  p.x = x;
-  p.y = y;
-  p.z = z;
-  p.range = std::sqrt(x * x + y * y + z * z);
-  p.doppler = doppler;
-  return p;
+  return radar_point(x, y, z, doppler);
 }
 
 Eigen::Isometry3d pad_T_ER() {

@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
+#include <stdexcept>
 #include <cstdio>
 #include <cstdlib>
 
@@ -563,7 +565,9 @@ namespace mmeloc::tracker_eval {
 void simulate_inputs(
     const EvalOptions& o,
     const std::function<void(std::int64_t, std::int64_t, std::span<const ed::Event>)>& on_slice,
-    const std::function<void(std::int64_t, std::span<const rd::RadarPoint>)>& on_scan) {
+    const std::function<void(std::int64_t, std::span<const rd::RadarPoint>)>& on_scan,
+    const std::function<void(std::int64_t, std::int64_t, std::span<const ed::Event>)>&
+        on_second_slice) {
   const std::string root = o.root_dir;
   const ed::EventDriverParams ecfg =
       ed::load_event_driver_params(resolve(root, o.event_driver_config));
@@ -577,6 +581,17 @@ void simulate_inputs(
   const scenario::World event_world(sc, event_seed);
   const scenario::World radar_world(sc, radar_seed);
   ed::sim::EventCameraSimulator event_sim(event_world, calibration, ecfg.sim.camera, event_seed);
+  std::unique_ptr<ed::sim::EventCameraSimulator> second_sim;
+  if (on_second_slice) {
+    const std::optional<geometry::Calibration> view = geometry::second_camera_view(calibration);
+    if (!view) {
+      throw std::invalid_argument("calibration " + resolve(root, rcfg.calibration) +
+                                  " has no second_camera (the stereo baseline needs one)");
+    }
+    // The same scene from the second camera; its own sensor noise.
+    second_sim = std::make_unique<ed::sim::EventCameraSimulator>(event_world, *view,
+                                                                 ecfg.sim.camera, event_seed + 1);
+  }
   const rd::ChirpConfig chirp = rd::load_chirp_config(resolve(root, rcfg.chirp_cfg));
   const std::int64_t start_ns = std::llround(o.start_s * 1e9);
   rd::SimulatedRadarSource radar_sim(radar_world, calibration, chirp,
@@ -598,6 +613,10 @@ void simulate_inputs(
     }
     event_sim.simulate(t, t + slice_us, events, labels);
     on_slice(t, t + slice_us, events);
+    if (second_sim) {
+      second_sim->simulate(t, t + slice_us, events, labels);
+      on_second_slice(t, t + slice_us, events);
+    }
   }
 }
 

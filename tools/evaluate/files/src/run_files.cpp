@@ -44,7 +44,8 @@ class FileInputSource final : public InputSource {
         truth_(std::move(truth)),
         limit_us_(seconds > 0 ? std::llround(seconds * 1e6) : 0) {}
 
-  void play(const SliceFn& on_slice, const ScanFn& on_scan) override {
+  // One camera: event-stereo is refused by the engine (has_second_camera() is false).
+  void play(const SliceFn& on_slice, const ScanFn& on_scan, const SliceFn& /*second*/) override {
     const std::int64_t period_ns = radar_.period_ns();
     bool have_scan = radar_.next(scan_);
     events_.play([&](std::int64_t b, std::int64_t e, std::span<const ed::Event> ev) {
@@ -102,6 +103,11 @@ RunResult run_files(const FileRunOptions& o) {
         "give one radar capture: --radar-uart FILE or --radar-adc FILE (with --radar-cfg)");
   }
   if (o.truth_file.empty()) throw std::invalid_argument("no ground truth given (--truth)");
+  if (std::find(methods.begin(), methods.end(), "event-stereo") != methods.end()) {
+    throw std::invalid_argument(
+        "event-stereo needs a second camera's events; the file-based run reads one camera "
+        "(run it on the simulator: mmeloc-evaluate run --methods event-stereo)");
+  }
 
   const std::string& root = o.root_dir;
   EngineSetup setup;

@@ -30,11 +30,6 @@ constexpr Stage kStages[] = {
     {"optimizer", &StageStamps::optimizer_in_ns, &StageStamps::optimizer_out_ns},
 };
 
-nlohmann::json latency_json(const LatencyStats& l) {
-  return {{"count", l.count},          {"latency_mean_ms", l.mean_ms},
-          {"latency_p50_ms", l.p50_ms}, {"latency_p99_ms", l.p99_ms},
-          {"latency_max_ms", l.max_ms}};
-}
 
 }  // namespace
 
@@ -132,12 +127,9 @@ nlohmann::json recording_json(const RecordingResult& r) {
   j["unaligned"] = r.unaligned;
   j["truth_span_s"] = r.truth_span_s;
   j["updates_per_s"] = r.updates_per_s;
-  const nlohmann::json lat = latency_json(r.latency);
-  for (auto it = lat.begin(); it != lat.end(); ++it) {
-    if (it.key() != "count") j[it.key()] = it.value();
-  }
+  j.update(latency_json(r.latency, ""));
   j["stages"] = nlohmann::json::object();
-  for (const auto& s : r.stages) j["stages"][s.name] = latency_json(s.latency);
+  for (const auto& s : r.stages) j["stages"][s.name] = latency_json(s.latency, "count");
   j["cpu_cores"] = r.cpu_cores;
   j["rss_mb"] = r.rss_mb;
   j["services"] = nlohmann::json::object();

@@ -21,6 +21,7 @@ cv::Scalar colour_of(const std::string& method) {
       {"mmeloc", {40, 40, 220}},       {"mmeloc-fixed", {30, 140, 255}},
       {"batch-graph", {160, 60, 160}}, {"ekf", {200, 120, 20}},
       {"cct-only", {120, 120, 120}},   {"event-mono", {40, 160, 40}},
+      {"gajo-no-cct", {180, 180, 60}}, {"event-stereo", {120, 200, 120}},
       {"radar-only", {20, 20, 20}},    {"truth", {0, 170, 0}}};
   const auto it = colours.find(method);
   return it != colours.end() ? it->second : cv::Scalar(90, 90, 90);

@@ -16,7 +16,9 @@ std::string paper_name(const std::string& method) {
   if (method == "batch-graph") return "GO (batch graph)";
   if (method == "ekf") return "EKF";
   if (method == "cct-only") return "radar + events + CCT (no GAJO)";
+  if (method == "gajo-no-cct") return "radar + events + GAJO (no CCT)";
   if (method == "event-mono") return "EventDodge-S";
+  if (method == "event-stereo") return "EventDodge-D";
   if (method == "radar-only") return "mDrone";
   return method;
 }
@@ -56,27 +58,29 @@ std::string improvement(const MethodResult* a, const MethodResult* b) {
   return fmt::format("{:+.1f} %", 100.0 * (b->error.mean - a->error.mean) / b->error.mean);
 }
 
-// One robustness figure: rows = (label, scenario, paper mmE-Loc, paper mDrone, paper ED-S).
+// One robustness figure: rows = (label, scenario, paper mmE-Loc, mDrone, ED-S, ED-D).
 struct Row {
   std::string label, scenario;
-  std::optional<double> p_mmeloc, p_mdrone, p_eds;
+  std::optional<double> p_mmeloc, p_mdrone, p_eds, p_edd;
 };
 
-const std::vector<std::string> kCompared{"mmeloc", "radar-only", "event-mono", "ekf"};
+// The baselines mmE-Loc is to be ahead of (the goal).
+const std::vector<std::string> kBaselines{"radar-only", "event-mono", "event-stereo", "ekf"};
 
 void robustness_table(std::string& s, const std::vector<RunResult>& runs, const std::string& title,
                       const std::vector<Row>& rows, const std::string& note) {
   s += fmt::format("### {}\n\n", title);
   s += "| condition | scenario | mmE-Loc | paper | mDrone (radar-only) | paper | EventDodge-S "
-       "(event-mono) | paper | EKF | mmE-Loc p90 / max |\n";
-  s += "|---|---|---|---|---|---|---|---|---|---|\n";
+       "(event-mono) | paper | EventDodge-D (event-stereo) | paper | EKF | mmE-Loc p90 / max |\n";
+  s += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     const MethodResult* mm = find_method(runs, r.scenario, "mmeloc");
     s += fmt::format(
-        "| {} | `{}` | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.label, r.scenario,
+        "| {} | `{}` | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.label, r.scenario,
         metres(find_any(runs, r.scenario, "mmeloc")), paper(r.p_mmeloc),
         metres(find_any(runs, r.scenario, "radar-only")), paper(r.p_mdrone),
         metres(find_any(runs, r.scenario, "event-mono")), paper(r.p_eds),
+        metres(find_any(runs, r.scenario, "event-stereo")), paper(r.p_edd),
         metres(find_any(runs, r.scenario, "ekf")),
         mm != nullptr ? fmt::format("{:.3f} / {:.3f}", mm->error.p90, mm->error.max) : "—");
   }
@@ -162,8 +166,16 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
        "bias), delivered without link latency or loss.\n";
   s += "- Latency here is compute only (see above); a real pad adds sensor readout, USB, the "
        "drivers and DDS.\n";
-  s += "- EventDodge-D (stereo), milliEye (frame camera + learning) and the LiDAR method are not "
-       "implemented; the paper's numbers for them are quoted in the text only.\n\n";
+  s += "- EventDodge-D (`event-stereo`) sees the drone with a second simulated EVK4 20 cm beside "
+       "the first (`second_camera` in the calibration), parallel and perfectly calibrated and "
+       "synchronised; its boxes, like EventDodge-S's, are CCT's, so both baselines differ from "
+       "mmE-Loc in the depth estimate only. A real stereo pair adds its own calibration and "
+       "time-offset errors.\n";
+  s += "- `gajo-no-cct` (Fig. 23's \"+ GAJO\" without CCT) has no detection at all: GAJO gets "
+       "the mean pixel of every event of a slice and the centroid of every moving radar point "
+       "(`NaiveFrontEnd`); the paper's version is not described further.\n";
+  s += "- milliEye (frame camera + learning) and the LiDAR method are not implemented; the "
+       "paper's numbers for them are quoted in the text only.\n\n";
 
   // Fig. 13 / 14: overall accuracy.
   auto overall = [&](const std::string& title, const std::string& scenario,
@@ -196,17 +208,21 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
           {{"mmeloc", 0.083},
            {"radar-only", 0.261},
            {"event-mono", 0.345},
+           {"event-stereo", 0.209},
            {"ekf", {}},
            {"batch-graph", {}},
-           {"cct-only", {}}},
-          "Paper, not run here: EventDodge-D 0.209 m, milliEye 0.160 m.");
+           {"cct-only", {}},
+           {"gajo-no-cct", {}}},
+          "Paper, not run here: milliEye 0.160 m.");
   overall("Fig. 14: outdoor accuracy comparison", "outdoor_default",
           {{"mmeloc", 0.135},
            {"radar-only", 0.222},
            {"event-mono", 0.307},
+           {"event-stereo", 0.240},
            {"ekf", {}},
            {"batch-graph", {}},
-           {"cct-only", {}}},
+           {"cct-only", {}},
+           {"gajo-no-cct", {}}},
           "The paper gives mmE-Loc's 0.135 m and its margins over mDrone, EventDodge-S, "
           "EventDodge-D and milliEye (39.2 %, 56.0 %, 43.8 %, 31.8 %); the baselines' paper "
           "values are 0.135 / (1 - margin).");
@@ -217,8 +233,9 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
     s += "| method | ours: p50 [ms] | p99 | max | mean | updates/s | cores | paper: mean [ms] |\n";
     s += "|---|---|---|---|---|---|---|---|\n";
     const std::vector<std::pair<std::string, std::optional<double>>> p{
-        {"mmeloc", 5.12}, {"mmeloc-fixed", {}},  {"batch-graph", {}},  {"ekf", {}},
-        {"cct-only", {}}, {"radar-only", 10.19}, {"event-mono", 15.12}};
+        {"mmeloc", 5.12},     {"mmeloc-fixed", {}}, {"batch-graph", {}},
+        {"ekf", {}},          {"cct-only", {}},     {"gajo-no-cct", {}},
+        {"radar-only", 10.19}, {"event-mono", 15.12}, {"event-stereo", 15.52}};
     for (const auto& [method, pv] : p) {
       const MethodResult* m = r->find(method);
       if (m == nullptr) continue;
@@ -228,47 +245,47 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
                        paper(pv, 2));
     }
     s += "\nOurs: in-process compute time per output (see above); the paper's: end-to-end on its "
-         "PC. Paper, not run here: EventDodge-D 15.52 ms, milliEye 31.2 ms.\n\n";
+         "PC. Paper, not run here: milliEye 31.2 ms.\n\n";
   }
 
   s += "## Figs. 16-21: robustness\n\n";
   robustness_table(s, runs, "Fig. 16: impact of drone type",
-                   {{"DJI Mini 3 Pro", "indoor_default", 0.083, 0.261, 0.345},
-                    {"DJI Mavic 2", "drone_mavic2", 0.135, 0.222, 0.639},
-                    {"DJI M30T (indoors here)", "drone_m30t", {}, {}, {}}},
-                   "Paper (Mavic 2): EventDodge-D 0.403 m.");
+                   {{"DJI Mini 3 Pro", "indoor_default", 0.083, 0.261, 0.345, 0.209},
+                    {"DJI Mavic 2", "drone_mavic2", 0.135, 0.222, 0.639, 0.403},
+                    {"DJI M30T (indoors here)", "drone_m30t", {}, {}, {}, {}}},
+                   "");
   robustness_table(s, runs, "Fig. 17: impact of environment and illumination",
-                   {{"weak (50 lx)", "illumination_weak", 0.103, {}, {}},
-                    {"normal (400 lx)", "indoor_default", 0.083, {}, {}},
-                    {"light (1000 lx)", "illumination_light", {}, {}, {}},
-                    {"outdoor", "outdoor_default", 0.135, {}, {}}},
+                   {{"weak (50 lx)", "illumination_weak", 0.103, {}, {}, {}},
+                    {"normal (400 lx)", "indoor_default", 0.083, {}, {}, {}},
+                    {"light (1000 lx)", "illumination_light", {}, {}, {}, {}},
+                    {"outdoor", "outdoor_default", 0.135, {}, {}, {}}},
                    "Paper (weak light): mmE-Loc's maximum error 0.27 m.");
   robustness_table(s, runs, "Fig. 18: impact of background motion",
-                   {{"static", "indoor_default", 0.083, {}, {}},
-                    {"light (tennis ball)", "background_light", {}, {}, {}},
-                    {"severe (tennis ball + football)", "background_severe", 0.129, {}, {}}},
+                   {{"static", "indoor_default", 0.083, {}, {}, {}},
+                    {"light (tennis ball)", "background_light", {}, {}, {}, {}},
+                    {"severe (tennis ball + football)", "background_severe", 0.129, {}, {}, {}}},
                    "");
   robustness_table(s, runs, "Fig. 19: impact of distance",
-                   {{"near (< 3 m)", "distance_near", {}, {}, {}},
-                    {"normal (3-6 m)", "indoor_default", 0.083, {}, {}},
-                    {"far (> 6 m)", "distance_far", 0.102, {}, {}}},
+                   {{"near (< 3 m)", "distance_near", {}, {}, {}, {}},
+                    {"normal (3-6 m)", "indoor_default", 0.083, {}, {}, {}},
+                    {"far (> 6 m)", "distance_far", 0.102, {}, {}, {}}},
                    "");
   robustness_table(s, runs, "Fig. 20: impact of occlusion",
-                   {{"none", "indoor_default", 0.083, {}, {}},
-                    {"25 %", "occlusion_25", 0.094, {}, {}},
-                    {"50 %", "occlusion_50", 0.12, {}, {}}},
+                   {{"none", "indoor_default", 0.083, {}, {}, {}},
+                    {"25 %", "occlusion_25", 0.094, {}, {}, {}},
+                    {"50 %", "occlusion_50", 0.12, {}, {}, {}}},
                    "");
   robustness_table(s, runs, "Fig. 21: impact of velocity",
-                   {{"slow (< 0.5 m/s)", "velocity_slow", {}, {}, {}},
-                    {"medium (0.5-1 m/s)", "indoor_default", 0.083, {}, {}},
-                    {"rapid (1-1.5 m/s)", "velocity_rapid", 0.11, 0.196, 0.349}},
+                   {{"slow (< 0.5 m/s)", "velocity_slow", {}, {}, {}, {}},
+                    {"medium (0.5-1 m/s)", "indoor_default", 0.083, {}, {}, {}},
+                    {"rapid (1-1.5 m/s)", "velocity_rapid", 0.11, 0.196, 0.349, 0.231}},
                    "Paper (rapid): margins 44 %, 68.5 %, 52.4 % over mDrone, EventDodge-S, "
                    "EventDodge-D; the baselines' values are 0.11 / (1 - margin).");
   robustness_table(s, runs, "Other scenarios of config/scenarios (no figure in the paper)",
-                   {{"descent to touchdown", "descent_landing", {}, {}, {}},
-                    {"all distractors", "distractors_all", {}, {}, {}},
-                    {"two drones", "multi_drone", {}, {}, {}},
-                    {"square spiral (case study, scaled)", "square_spiral", {}, {}, {}}},
+                   {{"descent to touchdown", "descent_landing", {}, {}, {}, {}},
+                    {"all distractors", "distractors_all", {}, {}, {}, {}},
+                    {"two drones", "multi_drone", {}, {}, {}, {}},
+                    {"square spiral (case study, scaled)", "square_spiral", {}, {}, {}, {}}},
                    "");
 
   // Fig. 22: fusion.
@@ -280,7 +297,10 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
     s += "| comparison | ours: mmE-Loc's error lower by | paper |\n|---|---|---|\n";
     s +=
         fmt::format("| vs event camera only (`event-mono`) | {} | 63.6 % |\n", improvement(mm, ev));
-    s += fmt::format("| vs radar only (`radar-only`) | {} | 52.9 % |\n\n", improvement(mm, ra));
+    s += fmt::format("| vs radar only (`radar-only`) | {} | 52.9 % |\n", improvement(mm, ra));
+    const MethodResult* two = find_method(runs, "indoor_default", "event-stereo");
+    s += fmt::format("| vs two event cameras (`event-stereo`) | {} | {:.1f} % |\n\n",
+                     improvement(mm, two), 100.0 * (0.209 - 0.083) / 0.209);
   }
 
   // Fig. 23: modules.
@@ -292,7 +312,7 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
         std::tuple<std::string, std::string, std::optional<double>, std::optional<double>>>
         rows{{"radar only", "radar-only", 0.229, 10.19},
              {"+ event camera with CCT", "cct-only", 0.178, 7.27},
-             {"+ event camera with GAJO (no CCT)", "", 0.139, {}},
+             {"+ event camera with GAJO (no CCT)", "gajo-no-cct", 0.139, {}},
              {"+ CCT + GAJO (mmE-Loc)", "mmeloc", 0.083, 5.12}};
     for (const auto& [label, method, pe, pl] : rows) {
       const MethodResult* m = method.empty() ? nullptr : r->find(method);
@@ -302,8 +322,9 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
                        m != nullptr ? fmt::format("{:.3f}", m->latency.p50_ms) : "—", paper(pe),
                        paper(pl, 2));
     }
-    s += "\nGAJO without CCT needs a tracker that passes every object to the optimizer; it is not "
-         "built. The paper's mmE-Loc row is its indoor result (Figs. 13 and 15).\n\n";
+    s += "\nWithout CCT, GAJO gets every event and moving radar point as the drone (`gajo-no-cct`, "
+         "see above); the paper gives no latency for that row. The paper's mmE-Loc row is its "
+         "indoor result (Figs. 13 and 15).\n\n";
   }
 
   // Fig. 24: CCT.
@@ -379,7 +400,7 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
     for (const auto& r : runs) {
       const MethodResult* m = r.find("mmeloc");
       if (m == nullptr) continue;
-      for (const auto& b : {"radar-only", "event-mono", "ekf"}) {
+      for (const auto& b : kBaselines) {
         const MethodResult* o = r.find(b);
         if (o == nullptr || o->scored == 0) continue;
         ++compared;

@@ -7,7 +7,9 @@
 #include <stdexcept>
 
 #include "mmeloc/evaluate/ekf_fusion.hpp"
+#include "mmeloc/evaluate/naive_front_end.hpp"
 #include "mmeloc/evaluate/radar_cluster_tracker.hpp"
+#include "mmeloc/evaluate/stereo_triangulation.hpp"
 #include "mmeloc/geometry/camera.hpp"
 #include "mmeloc/optimizer/ceres_window.hpp"
 #include "mmeloc/optimizer/gajo.hpp"
@@ -61,6 +63,30 @@ constexpr double kBoxExtentFraction = 0.82;
 // baseline clusters (mDrone's static-reflection removal); the drone's blades and body move.
 constexpr double kStaticDopplerMps = 0.05;
 
+// A current event box of a CCT measurement (the event-mono and event-stereo inputs).
+bool has_current_box(const tracker::DroneMeasurement& dm) {
+  namespace tf = tracker::flags;
+  return (dm.flags & tf::kEventValid) != 0 && (dm.flags & tf::kEventStale) == 0;
+}
+
+// EventDodge-D: a second CCT on the second camera, paired with the first camera's box of the
+// same slice.
+struct StereoMethod {
+  StereoMethod(const tracker::Params& p, const geometry::Calibration& view_2,
+               const geometry::Calibration& c)
+      : cct_2(p, view_2),
+        rig{geometry::PinholeCamera(c.camera), geometry::PinholeCamera(view_2.camera),
+            c.second_camera->T_EE2},
+        T_WE(c.T_WE) {}
+  tracker::Cct cct_2;
+  StereoRig rig;
+  Eigen::Isometry3d T_WE;
+  // The first camera's latest current box: its slice stamp, centre and CCT's time for it.
+  std::int64_t box_1_stamp_ns = -1;
+  Eigen::Vector2d box_1_px = Eigen::Vector2d::Zero();
+  double box_1_cct_ms = 0.0;
+};
+
 }  // namespace
 
 MonocularDepthParams drone_extent(double extent_x_m, double extent_y_m) {
@@ -93,12 +119,7 @@ MonocularDepthParams drone_extent(const scenario::DroneModel& model, const Eigen
 
 void run_methods(const EngineSetup& setup, InputSource& source, RunResult& result) {
   using Clock = std::chrono::steady_clock;
-  std::vector<std::string> methods;
-  for (const auto& m : setup.methods) {
-    if (!is_method(m)) parse_methods(m);  // throws with the list of valid names
-    if (std::find(methods.begin(), methods.end(), m) == methods.end()) methods.push_back(m);
-  }
-  if (methods.empty()) throw std::invalid_argument("no method given");
+  const std::vector<std::string> methods = validated_methods(setup.methods);
   const geometry::Calibration& calibration = setup.calibration;
   const opt::Params& oparams = setup.optimizer;
   const geometry::PinholeCamera camera(calibration.camera);
@@ -110,14 +131,26 @@ void run_methods(const EngineSetup& setup, InputSource& source, RunResult& resul
   std::vector<std::unique_ptr<GajoMethod>> gajos(methods.size());
   std::unique_ptr<EkfFusion> ekf;
   std::unique_ptr<RadarClusterTracker> radar_tracker;
+  std::unique_ptr<NaiveFrontEnd> naive;
+  std::unique_ptr<StereoMethod> stereo;
   bool need_cct = false;
   for (std::size_t k = 0; k < methods.size(); ++k) {
     states[k].name = methods[k];
     need_cct = need_cct || uses_cct(methods[k]);
-    if (methods[k] == "mmeloc" || methods[k] == "mmeloc-fixed" || methods[k] == "batch-graph") {
+    if (methods[k] == "mmeloc" || methods[k] == "mmeloc-fixed" || methods[k] == "batch-graph" ||
+        methods[k] == "gajo-no-cct") {
       opt::Params p = oparams;
-      p.window.adaptive = methods[k] == "mmeloc";
+      p.window.adaptive = methods[k] != "mmeloc-fixed" && methods[k] != "batch-graph";
       gajos[k] = std::make_unique<GajoMethod>(p, calibration, methods[k] == "batch-graph");
+      if (methods[k] == "gajo-no-cct") naive = std::make_unique<NaiveFrontEnd>();
+    } else if (methods[k] == "event-stereo") {
+      const std::optional<geometry::Calibration> view_2 = geometry::second_camera_view(calibration);
+      if (!view_2 || !source.has_second_camera()) {
+        throw std::invalid_argument(
+            "event-stereo needs a second camera: the calibration's second_camera and its events "
+            "(the simulator has them; the file-based run reads one camera)");
+      }
+      stereo = std::make_unique<StereoMethod>(setup.tracker, *view_2, calibration);
     } else if (methods[k] == "ekf") {
       ekf = std::make_unique<EkfFusion>(oparams.factors, calibration);
     } else if (methods[k] == "radar-only") {
@@ -150,6 +183,25 @@ void run_methods(const EngineSetup& setup, InputSource& source, RunResult& resul
     if (has_position(out.status)) states[k].positions.push_back({out.stamp_ns, out.p_W});
   };
 
+  // One measurement to GAJO method k, as the optimizer node takes it: its output is recorded.
+  auto feed_gajo = [&](std::size_t k, const opt::Measurement& m) -> std::optional<Output> {
+    GajoMethod& g = *gajos[k];
+    g.timer.on_measurement(m.stamp_ns, now_ns);
+    opt::Location loc = g.gajo.feed_measurement(m);
+    if (g.batch && has_position(loc.status) && g.gajo.window().size() > 0) {
+      // The same window solved in full by Ceres: every factor re-linearised each iteration.
+      const opt::CeresWindowResult r = opt::solve_window_with_ceres(g.gajo.window().snapshot());
+      if (r.usable && !r.x.empty()) {
+        loc.t_ED = r.x.back();
+        loc.p_W = g.T_WE * loc.t_ED;
+      }
+    }
+    ++states[k].outputs;
+    g.timer.on_output(loc.status, now_ns);
+    if (has_position(loc.status)) return Output{loc.stamp_ns, loc.p_W};
+    return std::nullopt;
+  };
+
   // One tracker measurement to every CCT-based method; `cct_ms` is CCT's time for the input
   // that produced it (the methods run one after another here, each as if alone after CCT).
   auto feed_measurement = [&](const tracker::DroneMeasurement& dm, double cct_ms) {
@@ -158,27 +210,14 @@ void run_methods(const EngineSetup& setup, InputSource& source, RunResult& resul
     for (std::size_t k = 0; k < methods.size(); ++k) {
       MethodState& st = states[k];
       const std::string& name = methods[k];
-      if (!uses_cct(name)) continue;
+      if (!uses_cct(name) || name == "event-stereo") continue;
       const auto a = Clock::now();
       std::optional<Output> out;
       bool produced = false;
       if (gajos[k]) {
         if (!m) continue;  // the optimizer node skips it
-        GajoMethod& g = *gajos[k];
-        g.timer.on_measurement(m->stamp_ns, now_ns);
-        opt::Location loc = g.gajo.feed_measurement(*m);
-        if (g.batch && has_position(loc.status) && g.gajo.window().size() > 0) {
-          // The same window solved in full by Ceres: every factor re-linearised each iteration.
-          const opt::CeresWindowResult r = opt::solve_window_with_ceres(g.gajo.window().snapshot());
-          if (r.usable && !r.x.empty()) {
-            loc.t_ED = r.x.back();
-            loc.p_W = g.T_WE * loc.t_ED;
-          }
-        }
-        ++st.outputs;
+        out = feed_gajo(k, *m);
         produced = true;
-        g.timer.on_output(loc.status, now_ns);
-        if (has_position(loc.status)) out = Output{loc.stamp_ns, loc.p_W};
       } else if (name == "ekf") {
         if (!m) continue;
         const opt::Location loc = ekf->feed(*m);
@@ -195,8 +234,7 @@ void run_methods(const EngineSetup& setup, InputSource& source, RunResult& resul
           produced = true;
         }
       } else if (name == "event-mono") {
-        namespace tf = tracker::flags;
-        if ((dm.flags & tf::kEventValid) != 0 && (dm.flags & tf::kEventStale) == 0) {
+        if (has_current_box(dm)) {
           BoxObservation box;
           box.centre_px = {dm.box_cx, dm.box_cy};
           box.width_px = dm.box_width;
@@ -243,6 +281,22 @@ void run_methods(const EngineSetup& setup, InputSource& source, RunResult& resul
           const double cct_ms = elapsed_ms(a, Clock::now());
           cct_busy_ms += cct_ms;
           if (dm) feed_measurement(*dm, cct_ms);
+          if (stereo && dm && has_current_box(*dm)) {
+            stereo->box_1_stamp_ns = dm->event_stamp_ns;
+            stereo->box_1_px = {dm->box_cx, dm->box_cy};
+            stereo->box_1_cct_ms = cct_ms;
+          }
+        }
+        for (std::size_t k = 0; k < methods.size(); ++k) {
+          if (methods[k] != "gajo-no-cct") continue;
+          const auto a = Clock::now();
+          const std::optional<opt::Measurement> m = naive->feed_events(ev, end_us * 1000);
+          std::optional<Output> out;
+          if (m) out = feed_gajo(k, *m);
+          const auto b = Clock::now();
+          states[k].busy_ms += elapsed_ms(a, b);
+          if (m) states[k].latencies_ms.push_back(elapsed_ms(a, b));
+          if (out) states[k].positions.push_back(*out);
         }
         poll_predictions();
       },
@@ -257,6 +311,17 @@ void run_methods(const EngineSetup& setup, InputSource& source, RunResult& resul
           const double cct_ms = elapsed_ms(a, Clock::now());
           cct_busy_ms += cct_ms;
           if (dm) feed_measurement(*dm, cct_ms);
+        }
+        for (std::size_t k = 0; k < methods.size(); ++k) {
+          if (methods[k] == "event-stereo") {
+            const auto a = Clock::now();
+            stereo->cct_2.feed_radar(stamp_ns, pts);  // boxes come from slices only
+            states[k].busy_ms += elapsed_ms(a, Clock::now());
+          } else if (methods[k] == "gajo-no-cct") {
+            const auto a = Clock::now();
+            naive->feed_radar(stamp_ns, pts);
+            states[k].busy_ms += elapsed_ms(a, Clock::now());
+          }
         }
         for (std::size_t k = 0; k < methods.size(); ++k) {
           if (methods[k] != "radar-only") continue;
@@ -274,6 +339,29 @@ void run_methods(const EngineSetup& setup, InputSource& source, RunResult& resul
           ++states[k].outputs;
           states[k].latencies_ms.push_back(elapsed_ms(a, b));
           if (pos) states[k].positions.push_back({stamp_ns, calibration.T_WE * *pos});
+        }
+      },
+      // The second camera's slice of the interval just played: its CCT's box with the first's.
+      // Without event-stereo none is asked for (the simulator then renders one camera).
+      !stereo ? InputSource::SliceFn{}
+      : [&](std::int64_t /*begin_us*/, std::int64_t end_us,
+            std::span<const event_driver::Event> ev) {
+        for (std::size_t k = 0; k < methods.size(); ++k) {
+          if (methods[k] != "event-stereo") continue;
+          StereoMethod& sm = *stereo;
+          const auto a = Clock::now();
+          const auto dm = sm.cct_2.feed_events(ev, end_us * 1000);
+          std::optional<Eigen::Vector3d> p_E;
+          const bool paired =
+              dm && has_current_box(*dm) && dm->event_stamp_ns == sm.box_1_stamp_ns;
+          if (paired) p_E = triangulate_midpoint(sm.rig, sm.box_1_px, {dm->box_cx, dm->box_cy});
+          const auto b = Clock::now();
+          states[k].busy_ms += elapsed_ms(a, b);
+          if (p_E) {
+            ++states[k].outputs;
+            states[k].latencies_ms.push_back(sm.box_1_cct_ms + elapsed_ms(a, b));
+            states[k].positions.push_back({dm->event_stamp_ns, sm.T_WE * *p_E});
+          }
         }
       });
 

@@ -6,6 +6,15 @@
 
 namespace mmeloc::evaluate {
 
+nlohmann::json latency_json(const LatencyStats& l, std::string_view count_key) {
+  nlohmann::json j{{"latency_mean_ms", l.mean_ms},
+                   {"latency_p50_ms", l.p50_ms},
+                   {"latency_p99_ms", l.p99_ms},
+                   {"latency_max_ms", l.max_ms}};
+  if (!count_key.empty()) j[std::string(count_key)] = l.count;
+  return j;
+}
+
 nlohmann::json method_json(const MethodResult& m, const RunResult& run) {
   nlohmann::json j = evaluation::to_json(m.error);
   j["mean_error_axis_m"] = {m.bias_W.x(), m.bias_W.y(), m.bias_W.z()};
@@ -13,11 +22,7 @@ nlohmann::json method_json(const MethodResult& m, const RunResult& run) {
   j["predictions"] = m.predictions;
   j["unaligned"] = m.unaligned;
   j["updates_per_s"] = m.updates_per_s;
-  j["latency_count"] = m.latency.count;
-  j["latency_mean_ms"] = m.latency.mean_ms;
-  j["latency_p50_ms"] = m.latency.p50_ms;
-  j["latency_p99_ms"] = m.latency.p99_ms;
-  j["latency_max_ms"] = m.latency.max_ms;
+  j.update(latency_json(m.latency, "latency_count"));
   j["cpu_cores"] = m.cpu_cores;
   j["rss_mb"] = run.rss_mb;
   if (uses_cct(m.method) && run.cct.available) {

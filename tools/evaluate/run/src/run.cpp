@@ -36,8 +36,9 @@ constexpr double kMaxTranslationM = 50.0;  // [m]
 }  // namespace
 
 const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names{"mmeloc",   "mmeloc-fixed", "batch-graph", "ekf",
-                                              "cct-only", "event-mono",   "radar-only"};
+  static const std::vector<std::string> names{
+      "mmeloc",     "mmeloc-fixed", "batch-graph",  "ekf",       "cct-only",
+      "gajo-no-cct", "event-mono",  "event-stereo", "radar-only"};
   return names;
 }
 
@@ -46,7 +47,7 @@ bool is_method(std::string_view name) {
   return std::find(n.begin(), n.end(), name) != n.end();
 }
 
-bool uses_cct(std::string_view name) { return name != "radar-only"; }
+bool uses_cct(std::string_view name) { return name != "radar-only" && name != "gajo-no-cct"; }
 
 std::vector<std::string> parse_methods(std::string_view csv) {
   std::vector<std::string> out;
@@ -151,9 +152,12 @@ class SimulatorSource final : public InputSource {
                   double truth_rate_hz)
       : eo_(eo), world_(world), imu_(world), next_(imu_.next()), truth_rate_hz_(truth_rate_hz) {}
 
-  void play(const SliceFn& on_slice, const ScanFn& on_scan) override {
-    tracker_eval::simulate_inputs(eo_, on_slice, on_scan);
+  void play(const SliceFn& on_slice, const ScanFn& on_scan,
+            const SliceFn& on_second_slice) override {
+    tracker_eval::simulate_inputs(eo_, on_slice, on_scan, on_second_slice);
   }
+  // The simulated pad has whatever the calibration describes.
+  bool has_second_camera() const override { return true; }
 
   std::optional<opt::ImuSample> next_imu(std::int64_t t_ns) override {
     if (next_.stamp_ns > t_ns) return std::nullopt;

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,12 +31,24 @@ struct RadarAntennaGeometry {
   std::vector<AntennaElement> virtual_array() const;
 };
 
+/// A second event camera beside the first (frame E2): what the stereo baseline of the
+/// evaluation (EventDodge-D) needs. The services use the first camera only.
+struct SecondCamera {
+  CameraIntrinsics camera;
+  Eigen::Isometry3d T_EE2 = Eigen::Isometry3d::Identity();  ///< p_E = T_EE2 * p_E2
+};
+
 struct Calibration {
   CameraIntrinsics camera;
   Eigen::Isometry3d T_ER = Eigen::Isometry3d::Identity();  ///< p_E = T_ER * p_R
   RadarAntennaGeometry radar;
   Eigen::Isometry3d T_WE = Eigen::Isometry3d::Identity();  ///< p_W = T_WE * p_E (pad pose)
+  std::optional<SecondCamera> second_camera;  ///< optional key `second_camera`
 };
+
+/// The pad as seen from the second camera: its intrinsics as `camera`, T_ER and T_WE re-expressed
+/// for E2 (T_E2R = T_EE2^-1 T_ER, T_WE2 = T_WE T_EE2), no second camera. nullopt without one.
+std::optional<Calibration> second_camera_view(const Calibration& c);
 
 /// Reads a calibration section (the keys documented in config/calibration/README.md).
 Calibration parse_calibration(const config::Reader& r);

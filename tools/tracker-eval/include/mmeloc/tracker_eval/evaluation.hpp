@@ -183,11 +183,16 @@ double find_in_view_window(const EvalOptions& options, double seconds, double ma
 /// (a radar frame once complete, i.e. at its start + the frame period; event slices at their
 /// end), with the drivers' timestamps (scenario time = pad clock): `on_slice(begin_us, end_us,
 /// events)` and `on_scan(stamp_ns, points)`. For feeding the tracker from outside (DDS tests).
+/// With `on_second_slice`, the calibration's second camera (geometry::second_camera_view) is
+/// simulated too, with its own noise (seed + 1), and its slice of each interval follows the first
+/// camera's; std::invalid_argument when the calibration has no second camera.
 void simulate_inputs(
     const EvalOptions& options,
     const std::function<void(std::int64_t, std::int64_t, std::span<const event_driver::Event>)>&
         on_slice,
-    const std::function<void(std::int64_t, std::span<const radar_driver::RadarPoint>)>& on_scan);
+    const std::function<void(std::int64_t, std::span<const radar_driver::RadarPoint>)>& on_scan,
+    const std::function<void(std::int64_t, std::int64_t, std::span<const event_driver::Event>)>&
+        on_second_slice = {});
 
 /// The target drone's true image centre (middle of its projected rotor discs) over a scenario.
 class DroneTruth {

@@ -37,8 +37,13 @@ class InputSource {
       std::function<void(std::int64_t stamp_ns, std::span<const radar_driver::RadarPoint> points)>;
   virtual ~InputSource() = default;
   /// Every event slice and radar scan in the order the tracker node receives them: a slice at
-  /// its end, a scan once complete (its stamp, the frame start, + the frame period).
-  virtual void play(const SliceFn& on_slice, const ScanFn& on_scan) = 0;
+  /// its end, a scan once complete (its stamp, the frame start, + the frame period). With a
+  /// second camera (has_second_camera()) and `on_second_slice` non-empty, that camera's slice of
+  /// each interval right after the first camera's.
+  virtual void play(const SliceFn& on_slice, const ScanFn& on_scan,
+                    const SliceFn& on_second_slice) = 0;
+  /// True when play() can deliver the calibration's second camera (the stereo baseline).
+  virtual bool has_second_camera() const { return false; }
   /// The next IMU sample stamped at or before `t_ns` (stamp order, each once); nullopt when
   /// there is none up to `t_ns`. Called with non-decreasing `t_ns`.
   virtual std::optional<optimizer::ImuSample> next_imu(std::int64_t t_ns) = 0;
@@ -61,7 +66,8 @@ struct EngineSetup {
 /// Feeds the source's inputs through CCT and every method, then scores each method against
 /// source.truth(). Fills `result`'s input counts (slices, scans, events, radar_points,
 /// measurements, imu_samples), `methods` and `truth`; the rest (names, span, CCT statistics,
-/// rss_mb, wall_s) is the caller's. Throws std::invalid_argument for an unknown method.
+/// rss_mb, wall_s) is the caller's. Throws std::invalid_argument for an unknown method, or for
+/// event-stereo without a second camera in the calibration and the source.
 void run_methods(const EngineSetup& setup, InputSource& source, RunResult& result);
 
 /// The extent event-mono takes as the drone's known geometry: the span of its rotor discs and

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mmeloc/evaluate/run.hpp"
@@ -13,6 +14,10 @@
 namespace mmeloc::evaluate {
 
 inline constexpr int kRunJsonVersion = 1;
+
+/// A latency distribution's fields: latency_{mean,p50,p99,max}_ms, and its count under
+/// `count_key` unless that is empty (methods: "latency_count"; a recording's stages: "count").
+nlohmann::json latency_json(const LatencyStats& latency, std::string_view count_key);
 
 /// One method of one run: evaluation::to_json(error) (count, mean_error_m, median_error_m,
 /// p90_error_m, max_error_m, rmse_m, mean_abs_error_axis_m, rmse_axis_m) plus outputs,

@@ -15,8 +15,13 @@
 ///  - `ekf`          CCT + extended Kalman filter on the same measurements (EkfFusion);
 ///  - `cct-only`     ablation (Fig. 23, "+ CCT" without GAJO): CCT's preliminary position, the
 ///                   box-centre ray scaled to the associated radar range, per measurement;
+///  - `gajo-no-cct`  ablation (Fig. 23, "+ GAJO" without CCT): GAJO (adaptive, as mmeloc) fed by
+///                   NaiveFrontEnd, no detection: every event and moving radar point is the drone;
 ///  - `event-mono`   EventDodge-S-like: CCT's event box, depth from its size and the drone's known
 ///                   dimensions (monocular_position), per measurement with a current box;
+///  - `event-stereo` EventDodge-D-like: the calibration's second camera simulated too, CCT's box in
+///                   each camera (a second CCT on the second camera's view), the two box centres
+///                   triangulated (triangulate_midpoint) per slice with a current box in both;
 ///  - `radar-only`   mDrone-like: the radar points of each scan clustered, one Kalman track
 ///                   (RadarClusterTracker), no events and no CCT.
 ///
@@ -54,7 +59,7 @@ std::vector<std::string> parse_methods(std::string_view csv);
 /// `names` checked (each a method name; std::invalid_argument naming the unknown one and listing
 /// the valid ones) and without repeats, in their order; throws when empty.
 std::vector<std::string> validated_methods(const std::vector<std::string>& names);
-/// True when the method's input is CCT's output (every method but radar-only).
+/// True when the method's input is CCT's output (every method but radar-only and gajo-no-cct).
 bool uses_cct(std::string_view name);
 
 struct RunOptions {
