@@ -288,6 +288,10 @@ int main(int argc, char** argv) {
       evaluate::plot_error_vs_distance(runs, path("error_vs_distance.png"));
       rs.plots.emplace_back(rel("error_vs_distance.png"),
                             "mean 3D error against distance, all scenarios pooled (simulator)");
+      evaluate::plot_error_vs_speed(runs, path("error_vs_speed.png"));
+      rs.plots.emplace_back(rel("error_vs_speed.png"),
+                            "mean 3D error against the drone's speed, all scenarios pooled "
+                            "(simulator)");
     }
 #endif
     write_text(out_md, evaluate::results_markdown(runs, rs));

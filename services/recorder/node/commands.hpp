@@ -29,6 +29,9 @@ struct ReplayOptions {
   std::string rate = "realtime";  ///< realtime | fast | <factor>
   std::vector<std::string> topics, pads;
   std::string remap_pad;          ///< publish into this pad (partition and Header.pad_id)
+  /// Stand in for the drivers: each sample's stage stamps set as a driver's at its publication
+  /// (recorder::restamp_stages), so the pipeline's latency is measured downstream of the replay.
+  bool restamp = false;
   int wait_subscribers = 0;       ///< wait until every writer has this many readers
   double wait_timeout_s = 10;
   /// [s] after the subscribers matched, before the first sample: a writer sees a reader before

@@ -67,6 +67,9 @@ int main(int argc, char** argv) {
     replay->add_option("--topics", po.topics, "only these topics");
     replay->add_option("--pads", po.pads, "only these pads");
     replay->add_option("--remap-pad", po.remap_pad, "publish into this pad id instead");
+    replay->add_flag("--restamp", po.restamp,
+                     "stand in for the drivers: source and driver stage stamps = publication "
+                     "time, later stages cleared (latency of the pipeline on replayed data)");
     replay->add_option("--wait-subscribers", po.wait_subscribers,
                        "wait until every topic has this many subscribers")
         ->check(CLI::Range(0, 1000));

@@ -1,7 +1,8 @@
 // `mmeloc-recorder replay`: publishes a recording back onto DDS, byte for byte, with each topic's
 // own writer QoS profile, paced by the recorded receive times (real time, a rate, or as fast as
 // the reliable subscribers acknowledge), optionally only some topics or pads, optionally into
-// another pad (partition and Header.pad_id rewritten).
+// another pad (partition and Header.pad_id rewritten), optionally restamped as the drivers would
+// (--restamp: the pipeline's latency measured on replayed sensor data).
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
@@ -12,7 +13,9 @@
 #include "commands.hpp"
 #include "mmeloc/app/pacer.hpp"
 #include "mmeloc/dds/partition.hpp"
+#include "mmeloc/recorder/cdr_header.hpp"
 #include "mmeloc/recorder/recording.hpp"
+#include "mmeloc/stats/stats.hpp"
 #include "topic_catalog.hpp"
 
 namespace mmeloc::recorder_node {
@@ -130,6 +133,10 @@ app::ExitCode run_replay(const ReplayOptions& o, mdds::ShutdownSignal& shutdown)
       }
       sample.bytes.assign(m.data.begin(), m.data.end());
       if (!o.remap_pad.empty() && !out->kind->remap_pad(sample.bytes, o.remap_pad)) {
+        ++skipped;
+        return true;
+      }
+      if (o.restamp && !rec::restamp_stages(sample.bytes, stats::monotonic_ns())) {
         ++skipped;
         return true;
       }

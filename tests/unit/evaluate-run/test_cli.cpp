@@ -77,3 +77,27 @@ TEST(EvaluateRunCli, GivenARunWithJsonThenEveryDocumentedFieldIsThere) {
   const std::string text = read(out);
   EXPECT_NE(text.find("radar-only"), std::string::npos) << text;
 }
+
+// GIVEN two separate processes WHEN they evaluate the same span THEN every accuracy figure is
+// bit-identical: nothing in the simulated sensors or the methods depends on timing (FFTW plans in
+// particular are chosen by estimate, not by measured timing, in an evaluation).
+TEST(EvaluateRunCli, GivenTwoProcessesThenTheAccuracyFiguresAreIdentical) {
+  std::vector<nlohmann::json> runs;
+  for (const char* name : {"repeat_a", "repeat_b"}) {
+    const fs::path json_file = scratch(std::string(name) + ".json");
+    fs::remove(json_file);
+    ASSERT_EQ(run_tool("run --scenario indoor_default --method mmeloc,radar-only --seconds 0.5 "
+                       "--no-cct-stats --json " + json_file.string(),
+                       scratch(std::string(name) + ".txt")),
+              0);
+    runs.push_back(nlohmann::json::parse(read(json_file)));
+  }
+  const auto& a = runs[0]["runs"][0];
+  const auto& b = runs[1]["runs"][0];
+  EXPECT_EQ(a["inputs"], b["inputs"]);
+  for (const char* method : {"mmeloc", "radar-only"}) {
+    for (const char* key : {"count", "mean_error_m", "max_error_m", "mean_error_axis_m"}) {
+      EXPECT_EQ(a["methods"][method][key], b["methods"][method][key]) << method << " " << key;
+    }
+  }
+}

@@ -29,7 +29,8 @@ ev::RunResult hand_made(const std::string& scenario,
     m.method = name;
     for (int i = 0; i < 1000; ++i) {
       const auto& t = r.truth[static_cast<std::size_t>(i)];
-      m.track.push_back({t.stamp_ns, t.p + Eigen::Vector3d(offset, 0, 0), t.p, t.p.norm()});
+      // The truth moves 1 mm along x and 0.5 mm along z per ms: 1.118 m/s.
+      m.track.push_back({t.stamp_ns, t.p + Eigen::Vector3d(offset, 0, 0), t.p, t.p.norm(), 1.118});
       m.latencies_ms.push_back(0.1 + 0.001 * i);
     }
     m.scored = m.outputs = 1000;
@@ -90,11 +91,12 @@ TEST(EvaluateRunReport, GivenARunThenEveryPlotIsASmallPng) {
   const fs::path dir = fs::path(MMELOC_BINARY_DIR) / "testing" / "evaluate-run" / "plots";
   fs::create_directories(dir);
   const std::vector<fs::path> files{dir / "cdf.png", dir / "trajectory.png", dir / "dist.png",
-                                    dir / "latency.png"};
+                                    dir / "latency.png", dir / "speed.png"};
   ev::plot_error_cdf(r, files[0].string());
   ev::plot_trajectory(r, "mmeloc", files[1].string());
   ev::plot_error_vs_distance({r}, files[2].string());
   ev::plot_latency_cdf(r, files[3].string());
+  ev::plot_error_vs_speed({r}, files[4].string());
   for (const auto& f : files) {
     std::ifstream in(f, std::ios::binary);
     char sig[8] = {};

@@ -47,6 +47,18 @@ TEST(EvaluateRunLatencyStats, GivenKnownValuesThenPercentilesByLinearInterpolati
   EXPECT_EQ(ev::latency_stats({}).count, 0u);
 }
 
+TEST(EvaluateRunTruthSpeed, GivenSamplesThenSpeedOfTheIntervalHoldingTheStamp) {
+  // 0 -> 10 ms: 3 cm along x and 4 cm along z (5 cm in 10 ms: 5 m/s); 10 -> 30 ms: still.
+  const mmeloc::evaluation::Trajectory t{{0, {0, 0, 1}}, {10'000'000, {0.03, 0, 1.04}},
+                                         {30'000'000, {0.03, 0, 1.04}}};
+  EXPECT_NEAR(ev::truth_speed_at(t, 4'000'000), 5.0, 1e-12);
+  EXPECT_NEAR(ev::truth_speed_at(t, 0), 5.0, 1e-12);            // the first sample's interval
+  EXPECT_NEAR(ev::truth_speed_at(t, 20'000'000), 0.0, 1e-12);   // the still interval
+  EXPECT_NEAR(ev::truth_speed_at(t, 90'000'000), 0.0, 1e-12);   // after the span: the last one
+  EXPECT_NEAR(ev::truth_speed_at(t, -5'000'000), 5.0, 1e-12);   // before it: the first one
+  EXPECT_EQ(ev::truth_speed_at({{0, {0, 0, 0}}}, 0), 0.0);
+}
+
 namespace {
 mmeloc::tracker::DroneMeasurement full_measurement() {
   mmeloc::tracker::DroneMeasurement m;
@@ -136,6 +148,14 @@ TEST(EvaluateRunEndToEnd, GivenTheIndoorDefaultThenMmeLocLocatesTheDroneAndRepea
   EXPECT_LT(m->error.mean, 0.3);
   EXPECT_EQ(m->unaligned, 0u);
   ASSERT_NE(a.find("radar-only"), nullptr);
+  // The scored outputs carry the truth's speed: the indoor default flies at medium speed
+  // (paper Fig. 21: 0.5-1 m/s), never faster than 2 m/s.
+  double speed_sum = 0.0;
+  for (const auto& o : m->track) {
+    ASSERT_TRUE(o.speed_mps >= 0.0 && o.speed_mps < 2.0) << o.speed_mps;
+    speed_sum += o.speed_mps;
+  }
+  EXPECT_GT(speed_sum / static_cast<double>(m->track.size()), 0.1);
 
   EXPECT_EQ(a.slices, b.slices);
   EXPECT_EQ(a.events, b.events);

@@ -53,6 +53,51 @@ TEST(CdrHeader, DecodesTheHeaderFieldsFromAHandAssembledLittleEndianPayload) {
   EXPECT_FALSE(rec::decode_header(std::vector<std::uint8_t>{0x07, 0x01, 0, 0, 1, 0, 0, 0}).has_value());
 }
 
+// GIVEN hand-assembled payloads (little and big endian) WHEN restamped as a driver at time T THEN
+// the source and driver stamps are T, the later stages 0, and every other byte is unchanged.
+TEST(CdrHeader, RestampSetsTheDriverStagesInPlaceAndKeepsEverythingElse) {
+  for (const bool little : {true, false}) {
+    SCOPED_TRACE(little ? "little endian" : "big endian");
+    auto put = [&](std::vector<std::uint8_t>& b, std::uint64_t v, int n) {
+      for (int i = 0; i < n; ++i) {
+        const int shift = 8 * (little ? i : n - 1 - i);
+        b.push_back(static_cast<std::uint8_t>(v >> shift));
+      }
+    };
+    // pad "AB" (length 3), 1 byte padding, frame "E" (length 2), 2 bytes padding to offset 16 of
+    // the body, stamp, seq, six stages, then a payload of 4 bytes.
+    std::vector<std::uint8_t> b = {0x00, static_cast<std::uint8_t>(little ? 0x01 : 0x00), 0, 0};
+    put(b, 3, 4);
+    b.insert(b.end(), {'A', 'B', 0, 0});
+    put(b, 2, 4);
+    b.insert(b.end(), {'E', 0, 0, 0});
+    put(b, 777, 8);
+    put(b, 5, 8);
+    for (int i = 1; i <= 6; ++i) put(b, static_cast<std::uint64_t>(i * 10), 8);
+    b.insert(b.end(), {0xDE, 0xAD, 0xBE, 0xEF});
+    const std::vector<std::uint8_t> before = b;
+
+    ASSERT_TRUE(rec::restamp_stages(b, 123456789012LL));
+    const auto h = rec::decode_header(b);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_EQ(h->pad_id, "AB");
+    EXPECT_EQ(h->stamp_ns, 777);
+    EXPECT_EQ(h->seq, 5u);
+    EXPECT_EQ(h->t_source_complete_ns, 123456789012LL);
+    EXPECT_EQ(h->t_driver_out_ns, 123456789012LL);
+    EXPECT_EQ(h->t_tracker_in_ns, 0);
+    EXPECT_EQ(h->t_optimizer_out_ns, 0);
+    // The stages are bytes 4 + 32 .. 4 + 80; nothing else moved.
+    ASSERT_EQ(b.size(), before.size());
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      if (i >= 36 && i < 84) continue;
+      EXPECT_EQ(b[i], before[i]) << "byte " << i;
+    }
+  }
+  std::vector<std::uint8_t> short_payload = {0x00, 0x01, 0, 0, 2, 0, 0, 0, 'A', 0};
+  EXPECT_FALSE(rec::restamp_stages(short_payload, 1));
+}
+
 std::uint64_t u64_at(const std::string& s, std::size_t at) {
   std::uint64_t v = 0;
   for (int i = 7; i >= 0; --i) v = (v << 8) | static_cast<std::uint8_t>(s[at + i]);

@@ -34,6 +34,15 @@ namespace rd = radar_driver;
 
 namespace {
 
+// The radar chain's parameters for an evaluation: FFTW plans by estimate, not by measurement. A
+// measured plan is chosen by timing, and two plans round differently (1e-8 m in the points), so
+// the figures would not repeat from process to process.
+rd::ProcessingParams evaluation_processing(const std::string& file) {
+  rd::ProcessingParams p = rd::load_processing_params(file);
+  p.fft_planning = rd::FftPlanning::kEstimate;
+  return p;
+}
+
 double ratio(std::uint64_t num, std::uint64_t den) {
   return den > 0 ? static_cast<double>(num) / static_cast<double>(den) : 1.0;
 }
@@ -165,7 +174,7 @@ EvalResult evaluate(const EvalOptions& o) {
   const rd::ChirpConfig chirp = rd::load_chirp_config(resolve(root, rcfg.chirp_cfg));
   const std::int64_t start_ns = std::llround(o.start_s * 1e9);
   rd::SimulatedRadarSource radar_sim(radar_world, calibration, chirp,
-                                     rd::load_processing_params(resolve(root, rcfg.processing)),
+                                     evaluation_processing(resolve(root, rcfg.processing)),
                                      rcfg.sim.params, radar_seed, start_ns);
   const auto period_ns = static_cast<std::int64_t>(std::llround(chirp.frame_period_s * 1e9));
 
@@ -595,7 +604,7 @@ void simulate_inputs(
   const rd::ChirpConfig chirp = rd::load_chirp_config(resolve(root, rcfg.chirp_cfg));
   const std::int64_t start_ns = std::llround(o.start_s * 1e9);
   rd::SimulatedRadarSource radar_sim(radar_world, calibration, chirp,
-                                     rd::load_processing_params(resolve(root, rcfg.processing)),
+                                     evaluation_processing(resolve(root, rcfg.processing)),
                                      rcfg.sim.params, radar_seed, start_ns);
   const auto period_ns = static_cast<std::int64_t>(std::llround(chirp.frame_period_s * 1e9));
   const std::int64_t slice_us = ecfg.slice_us;

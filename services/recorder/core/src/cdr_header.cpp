@@ -1,5 +1,6 @@
 #include "mmeloc/recorder/cdr_header.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace mmeloc::recorder {
@@ -36,6 +37,7 @@ class CdrCursor {
     pos_ += length;
     return true;
   }
+  std::size_t position() const { return pos_; }
 
  private:
   std::span<const std::uint8_t> body_;
@@ -73,6 +75,29 @@ std::optional<std::string_view> decode_pad_id(std::span<const std::uint8_t> cdr)
     return std::nullopt;
   }
   return std::string_view(reinterpret_cast<const char*>(cdr.data() + 8), length - 1);
+}
+
+bool restamp_stages(std::span<std::uint8_t> cdr, std::int64_t now_ns) {
+  if (cdr.size() < 4 || cdr[0] != 0 || cdr[1] > 1) return false;
+  const bool little = cdr[1] == 1;
+  CdrCursor c(cdr.subspan(4), little);
+  std::string pad, frame;
+  std::int64_t stamp = 0;
+  std::uint64_t seq = 0;
+  if (!c.read_string(pad, 16) || !c.read_string(frame, 32) || !c.read(stamp) || !c.read(seq)) {
+    return false;
+  }
+  // The six int64 stage stamps follow seq (already 8-aligned after it).
+  const std::size_t at = 4 + c.position();
+  if (at + 6 * sizeof(std::int64_t) > cdr.size()) return false;
+  const std::int64_t values[6] = {now_ns, now_ns, 0, 0, 0, 0};
+  for (int k = 0; k < 6; ++k) {
+    std::uint8_t bytes[8];
+    std::memcpy(bytes, &values[k], 8);
+    if (!little) std::reverse(bytes, bytes + 8);  // the host is little endian (x86-64, ARM64)
+    std::memcpy(cdr.data() + at + 8 * static_cast<std::size_t>(k), bytes, 8);
+  }
+  return true;
 }
 
 }  // namespace mmeloc::recorder

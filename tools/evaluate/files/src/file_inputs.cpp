@@ -256,9 +256,13 @@ RadarFileInput::RadarFileInput(const RadarFileOptions& options)
     : options_(options), chirp_(rd::load_chirp_config(options.chirp_cfg)) {
   period_ns_ = static_cast<std::int64_t>(std::llround(chirp_.frame_period_s * 1e9));
   if (options_.kind == RadarFileKind::kDca1000) {
+    // FFTW plans by estimate: a measured plan is chosen by timing and rounds differently from
+    // run to run (1e-8 m), and the evaluation's figures are to repeat exactly.
+    rd::ProcessingParams processing = rd::load_processing_params(options_.processing);
+    processing.fft_planning = rd::FftPlanning::kEstimate;
     try {
       dca_ = std::make_unique<rd::Dca1000Source>(options_.path, chirp_, options_.antennas,
-                                                 rd::load_processing_params(options_.processing));
+                                                 processing);
     } catch (const rd::Dca1000Error& e) {
       throw InputFileError(options_.path + ": " + e.what() + " (expected a DCA1000 raw capture " +
                            "of whole frames of " + rd::dca1000_layout(chirp_).describe() +

@@ -235,15 +235,19 @@ void plot_trajectory(const RunResult& run, const std::string& method, const std:
   write_png(img, png_file);
 }
 
-void plot_error_vs_distance(const std::vector<RunResult>& runs, const std::string& png_file) {
-  constexpr double kBin = 0.5;                                        // [m]
+namespace {
+// Mean 3D error of every method's scored outputs, binned by `key` of the output (bin width
+// `bin`), pooled over the runs; bins with fewer than 20 outputs are left out.
+void plot_error_binned(const std::vector<RunResult>& runs, const std::string& png_file, double bin,
+                       double (*key)(const ScoredOutput&), const std::string& title,
+                       const std::string& x_label) {
   std::map<std::string, std::map<int, std::pair<double, int>>> bins;  // method -> bin -> (sum, n)
   std::vector<std::string> order;
   for (const auto& r : runs) {
     for (const auto& m : r.methods) {
       if (std::find(order.begin(), order.end(), m.method) == order.end()) order.push_back(m.method);
       for (const auto& o : m.track) {
-        auto& b = bins[m.method][static_cast<int>(std::floor(o.range_m / kBin))];
+        auto& b = bins[m.method][static_cast<int>(std::floor(key(o) / bin))];
         b.first += (o.p_W - o.truth_W).norm();
         ++b.second;
       }
@@ -252,19 +256,31 @@ void plot_error_vs_distance(const std::vector<RunResult>& runs, const std::strin
   std::vector<Series> series;
   for (const auto& name : order) {
     Series s{name, {}, false};
-    for (const auto& [bin, sn] : bins[name]) {
+    for (const auto& [b, sn] : bins[name]) {
       if (sn.second < 20) continue;  // too few outputs for a mean
-      s.points.emplace_back((bin + 0.5) * kBin, sn.first / sn.second);
+      s.points.emplace_back((b + 0.5) * bin, sn.first / sn.second);
     }
     if (!s.points.empty()) series.push_back(std::move(s));
   }
   Range yr = range_of(series, false, 0.05);
   yr.lo = 0.0;
   cv::Mat img(360, 560, CV_8UC3, cv::Scalar(255, 255, 255));
-  draw_chart(img, {0, 0, img.cols, img.rows}, series, range_of(series, true, 0.05), yr,
-             "mean 3D error vs distance (all scenarios, simulator)", "distance from camera [m]",
-             "mean error [m]", false, true);
+  draw_chart(img, {0, 0, img.cols, img.rows}, series, range_of(series, true, 0.05), yr, title,
+             x_label, "mean error [m]", false, true);
   write_png(img, png_file);
+}
+}  // namespace
+
+void plot_error_vs_distance(const std::vector<RunResult>& runs, const std::string& png_file) {
+  plot_error_binned(
+      runs, png_file, 0.5, [](const ScoredOutput& o) { return o.range_m; },
+      "mean 3D error vs distance (all scenarios, simulator)", "distance from camera [m]");
+}
+
+void plot_error_vs_speed(const std::vector<RunResult>& runs, const std::string& png_file) {
+  plot_error_binned(
+      runs, png_file, 0.25, [](const ScoredOutput& o) { return o.speed_mps; },
+      "mean 3D error vs speed (all scenarios, simulator)", "drone speed [m/s]");
 }
 
 void plot_latency_cdf(const RunResult& run, const std::string& png_file) {

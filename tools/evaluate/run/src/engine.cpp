@@ -384,7 +384,8 @@ void run_methods(const EngineSetup& setup, InputSource& source, RunResult& resul
     r.error = evaluation::trajectory_error(al);
     for (const auto& pr : al.pairs) {
       r.bias_W += (pr.estimate - pr.truth) / static_cast<double>(al.pairs.size());
-      r.track.push_back({pr.stamp_ns, pr.estimate, pr.truth, (pr.truth - camera_W).norm()});
+      r.track.push_back({pr.stamp_ns, pr.estimate, pr.truth, (pr.truth - camera_W).norm(),
+                         truth_speed_at(result.truth, pr.stamp_ns)});
     }
     r.updates_per_s = seconds > 0 ? static_cast<double>(r.scored) / seconds : 0.0;
     r.latency = latency_stats(st.latencies_ms);

@@ -102,6 +102,17 @@ LatencyStats latency_stats(const std::vector<double>& v) {
   return s;
 }
 
+double truth_speed_at(const evaluation::Trajectory& truth, std::int64_t stamp_ns) {
+  if (truth.size() < 2) return 0.0;
+  auto hi = std::upper_bound(truth.begin(), truth.end(), stamp_ns,
+                             [](std::int64_t t, const auto& s) { return t < s.stamp_ns; });
+  if (hi == truth.begin()) ++hi;
+  if (hi == truth.end()) --hi;
+  const auto lo = hi - 1;
+  const double dt = static_cast<double>(hi->stamp_ns - lo->stamp_ns) * 1e-9;
+  return dt > 0.0 ? (hi->p - lo->p).norm() / dt : 0.0;
+}
+
 const MethodResult* RunResult::find(std::string_view method) const {
   for (const auto& m : methods) {
     if (m.method == method) return &m;

@@ -32,4 +32,11 @@ std::optional<HeaderFields> decode_header(std::span<const std::uint8_t> cdr);
 /// Only Header.pad_id, as a view into `cdr` (no allocation; the recorder does this per sample).
 std::optional<std::string_view> decode_pad_id(std::span<const std::uint8_t> cdr);
 
+/// Replay standing in for the drivers (`replay --restamp`): sets the stage stamps of the Header
+/// in place to those of a sample a driver hands to DDS at `now_ns` (host CLOCK_MONOTONIC):
+/// t_source_complete_ns = t_driver_out_ns = now_ns, every later stage 0, so that the pipeline's
+/// latency downstream of the replay is measured as for live data. The sensor time `stamp_ns` is
+/// kept. False (nothing changed) when the payload does not hold a Header.
+bool restamp_stages(std::span<std::uint8_t> cdr, std::int64_t now_ns);
+
 }  // namespace mmeloc::recorder

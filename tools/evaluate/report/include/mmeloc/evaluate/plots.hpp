@@ -22,6 +22,10 @@ void plot_trajectory(const RunResult& run, const std::string& method, const std:
 /// pooled over `runs`.
 void plot_error_vs_distance(const std::vector<RunResult>& runs, const std::string& png_file);
 
+/// Mean 3D error against the drone's true speed (0.25 m/s bins), one curve per method, pooled
+/// over `runs` (the paper's Fig. 21 groups slow < 0.5, medium < 1, rapid < 1.5 m/s).
+void plot_error_vs_speed(const std::vector<RunResult>& runs, const std::string& png_file);
+
 /// Latency distribution (CDF of the per-output latency), one curve per method of `run`.
 void plot_latency_cdf(const RunResult& run, const std::string& png_file);
 

@@ -99,7 +99,13 @@ struct ScoredOutput {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();      ///< [m]
   Eigen::Vector3d truth_W = Eigen::Vector3d::Zero();  ///< [m] interpolated at the stamp
   double range_m = 0.0;  ///< [m] truth's distance from the camera (error vs distance)
+  double speed_mps = 0.0;  ///< [m/s] truth's speed there (error vs velocity; truth_speed_at)
 };
+
+/// [m/s] The speed of `truth` at `stamp_ns`: the displacement over the truth interval that holds
+/// the stamp (the first or last interval outside the span), divided by its duration; 0 with
+/// fewer than two samples.
+double truth_speed_at(const evaluation::Trajectory& truth, std::int64_t stamp_ns);
 
 struct MethodResult {
   std::string method;
