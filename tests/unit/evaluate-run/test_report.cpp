@@ -34,6 +34,8 @@ ev::RunResult hand_made(const std::string& scenario,
       m.latencies_ms.push_back(0.1 + 0.001 * i);
     }
     m.scored = m.outputs = 1000;
+    m.bias_W = Eigen::Vector3d(offset, 0, 0);
+    m.error.mean_abs_axis = Eigen::Vector3d(offset, 0, 0);
     m.error.count = 1000;
     m.error.mean = m.error.median = m.error.p90 = m.error.max = offset;
     m.updates_per_s = 1000.0;
@@ -83,6 +85,11 @@ TEST(EvaluateRunReport, GivenRunsThenSourcePaperNumbersAndGoalsAreStated) {
   EXPECT_NE(md.find("Indoor default mean error at most 0.05 m: **met** (0.040)"), std::string::npos);
   EXPECT_NE(md.find("**not met** (worst `occlusion_50`, 0.090 m)"), std::string::npos) << md;
   EXPECT_NE(md.find("radar-only on `occlusion_50`"), std::string::npos);
+  // Every mmE-Loc output is 0.04 m off along +x: a pure bias, equal to the mean absolute error.
+  EXPECT_NE(md.find("(bias, x / y / z) is +0.040 / +0.000 / +0.000 m against a mean absolute "
+                    "error of +0.040 / +0.000 / +0.000 m"),
+            std::string::npos)
+      << md;
 }
 
 #ifdef MMELOC_EVALUATE_PLOTS

@@ -418,6 +418,22 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
     for (const auto& x : behind) b += (b.empty() ? "" : ", ") + x;
     s += fmt::format("- mmE-Loc ahead of every baseline (mean error): {} of {} comparisons{}.\n",
                      ahead, compared, behind.empty() ? "" : "; behind or tied: " + b);
+    // Why the fused methods tie: their error is mostly the measurements' common offset.
+    if (mm != nullptr) {
+      auto axes = [](const Eigen::Vector3d& v) {
+        return fmt::format("{:+.3f} / {:+.3f} / {:+.3f}", v.x(), v.y(), v.z());
+      };
+      const MethodResult* ekf = find_method(runs, "indoor_default", "ekf");
+      s += fmt::format(
+          "- Why the fusion methods are so close: on `indoor_default` mmE-Loc's mean signed error "
+          "per axis (bias, x / y / z) is {} m against a mean absolute error of {} m{}. Where the "
+          "two are equal the error is a constant offset of the measurements CCT gives every "
+          "fused method (the radar ranges the drone's near side, not its body origin, which the "
+          "ground truth is), and no fusion removes an offset its measurement model does not "
+          "have; the fused methods then differ by their noise only.\n",
+          axes(mm->bias_W), axes(mm->error.mean_abs_axis),
+          ekf != nullptr ? "; the EKF's bias is " + axes(ekf->bias_W) + " m" : std::string());
+    }
     if (mm != nullptr) {
       s += fmt::format("- At least 1000 location updates per second: **{}** ({:.0f}/s indoors).\n",
                        mm->updates_per_s >= 1000 ? "met" : "not met", mm->updates_per_s);
