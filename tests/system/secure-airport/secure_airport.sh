@@ -99,7 +99,9 @@ secure_run() {  # attempt: 0 = every check passed, 2 = something never matched, 
   "$recorder" info "$tmp/secure.bag" > "$tmp/info" || { cat "$tmp/info"; fail "recorder info"; }
   cat "$tmp/info"
   local t n missing=""
-  for t in mmeloc/events mmeloc/radar mmeloc/imu mmeloc/drone_measurement mmeloc/drone_location; do
+  # ground_truth: world-sim -> recorder, a pair of its own (the evaluation below needs it).
+  for t in mmeloc/events mmeloc/radar mmeloc/imu mmeloc/ground_truth mmeloc/drone_measurement \
+    mmeloc/drone_location; do
     n=$(count "$t")
     echo "secure recording (attempt $1): $t $n messages"
     [ "$n" -gt 0 ] || missing="$missing $t"
