@@ -3,6 +3,7 @@
 mmeloc_add_library(NAME dds
   SOURCES
     src/participant.cpp
+    src/handshake_watch.cpp
     src/partition.cpp
     src/shutdown_signal.cpp
     src/health_publisher.cpp

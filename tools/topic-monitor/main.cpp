@@ -30,7 +30,9 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <string>
@@ -348,18 +350,55 @@ void print_status(const std::map<std::string, Report>& reports, double stale_s, 
   if (reports.empty()) std::printf("(no ServiceHealth received yet)\n");
 }
 
+// A monitor whose security handshake with a service stalled (handshake_watch.hpp) sees nothing of
+// it; services do not restart for a monitor, so the monitor joins again with a new participant,
+// which handshakes anew. The health topic is transient local: the new one gets every last report.
+class HealthSession {
+ public:
+  HealthSession(const Common& c, std::function<void(const tap::Sample&)> on_sample)
+      : common_(c), on_sample_(std::move(on_sample)) {
+    join();
+  }
+  /// Joins again when a handshake stalled, at most kMaxRejoins times.
+  void rejoin_if_stalled() {
+    if (rejoins_ >= kMaxRejoins) return;
+    const auto stalls = participant_->stalled_handshakes(mdds::kHandshakeTimeout);
+    if (stalls.empty()) return;
+    std::fprintf(stderr,
+                 "mmeloc-topic: security handshake with %s stalled; joining again with a new "
+                 "participant\n",
+                 stalls.front().peer.c_str());
+    ++rejoins_;
+    tap_.reset();
+    participant_.reset();
+    join();
+  }
+
+ private:
+  static constexpr int kMaxRejoins = 3;
+  void join() {
+    participant_ = std::make_unique<mdds::Participant>(common_.participant());
+    tap_ = std::make_unique<tap::Tap>(*participant_, common_.partition(),
+                                      std::vector<std::string>{std::string(mdds::topics::kHealth)},
+                                      on_sample_);
+  }
+  const Common& common_;
+  std::function<void(const tap::Sample&)> on_sample_;
+  std::unique_ptr<mdds::Participant> participant_;
+  std::unique_ptr<tap::Tap> tap_;
+  int rejoins_ = 0;
+};
+
 ExitCode run_status(const Common& c, const mdds::ShutdownSignal& shutdown, bool once,
                     double wait_s, double stale_s, const std::vector<std::string>& required) {
-  mdds::Participant participant(c.participant());
   std::mutex mutex;
   std::map<std::string, Report> reports;  // by instance ("A/tracker"), sorted by pad
-  tap::Tap t(participant, c.partition(), {std::string(mdds::topics::kHealth)},
-             [&](const tap::Sample& s) {
-               std::lock_guard lock(mutex);
-               Report& r = reports[s.health->instance().to_string()];
-               r.health = *s.health;
-               r.received_ns = stats::monotonic_ns();
-             });
+  HealthSession session(c, [&](const tap::Sample& s) {
+    std::lock_guard lock(mutex);
+    Report& r = reports[s.health->instance().to_string()];
+    r.health = *s.health;
+    r.received_ns = stats::monotonic_ns();
+  });
   auto check = [&]() {
     const std::int64_t now = stats::monotonic_ns();
     bool ok = true;
@@ -391,6 +430,7 @@ ExitCode run_status(const Common& c, const mdds::ShutdownSignal& shutdown, bool 
       }
       // The reader has no "instance arrived" wait of its own; wake at the report period / 10.
       if (shutdown.wait_for(std::chrono::milliseconds(100))) break;
+      session.rejoin_if_stalled();
     }
     if (required.empty()) shutdown.wait_until(deadline);
     std::lock_guard lock(mutex);
@@ -399,6 +439,7 @@ ExitCode run_status(const Common& c, const mdds::ShutdownSignal& shutdown, bool 
   }
   const bool colour = isatty(STDOUT_FILENO) != 0;
   every_second(shutdown, c.duration_s, [&] {
+    session.rejoin_if_stalled();
     std::lock_guard lock(mutex);
     if (colour) std::printf("\033[H\033[2J");  // refresh in place
     std::printf("mmE-Loc services, domain %d, pad %s\n", c.domain, c.pad.c_str());

@@ -74,7 +74,8 @@ int main(int argc, char** argv) {
         mdds::topics::kGroundTruth, mdds::profiles::kEstimate, partition);
     auto imu_writer = participant.make_writer<msg::ImuSamplePubSubType>(
         mdds::topics::kImu, mdds::profiles::kSensorStream, partition);
-    mdds::HealthPublisher health(participant, {.service = "world-sim", .pad_id = p.dds.pad_id, .instance = "world-sim"},
+    mdds::HealthPublisher health(participant, {.service = "world-sim", .pad_id = p.dds.pad_id, .instance = "world-sim",
+         .on_handshake_stalled = mdds::restart_on_stalled_handshake(shutdown)},
                                 partition);
     health.add_output(gt_writer);
     health.add_output(imu_writer);
@@ -85,12 +86,12 @@ int main(int argc, char** argv) {
                  world.config().imu.rate_hz);
 
     const bool heard = p.publish_imu
-                           ? mdds::wait_for_subscribers(wait, health, std::chrono::seconds(10),
-                                                        gt_writer, imu_writer)
-                           : mdds::wait_for_subscribers(wait, health, std::chrono::seconds(10),
-                                                        gt_writer);
+                           ? mdds::wait_for_subscribers(wait, health, mdds::kSubscriberWaitTimeout,
+                                                        shutdown, gt_writer, imu_writer)
+                           : mdds::wait_for_subscribers(wait, health, mdds::kSubscriberWaitTimeout,
+                                                        shutdown, gt_writer);
     if (!heard) {
-      spdlog::warn("world-sim: {} subscriber(s) / {} monitor(s) not matched after 10 s; "
+      spdlog::warn("world-sim: {} subscriber(s) / {} monitor(s) not matched in time; "
                    "publishing anyway", wait.subscribers, wait.monitors);
     }
     scenario::ImuSimulator imu(world);
@@ -130,6 +131,6 @@ int main(int argc, char** argv) {
     std::printf("world-sim: published %llu ground-truth and %llu IMU samples (%s)\n",
                 static_cast<unsigned long long>(gt_seq), static_cast<unsigned long long>(imu_seq),
                 stopped ? "stopped by signal" : "scenario complete");
-    return app::ExitCode::kOk;
+    return shutdown.restart_requested() ? app::ExitCode::kRestart : app::ExitCode::kOk;
   });
 }

@@ -28,6 +28,7 @@ std::string bounded(std::string text, std::size_t max) {
 HealthPublisher::HealthPublisher(Participant& participant, HealthConfig config,
                                  std::string_view partition)
     : config_(std::move(config)),
+      participant_(&participant),
       writer_(participant.make_writer<msg::ServiceHealthPubSubType>(topics::kHealth,
                                                                     profiles::kHealth, partition)),
       start_ns_(stats::monotonic_ns()),
@@ -132,6 +133,11 @@ void HealthPublisher::run() {
   std::unique_lock<std::mutex> lock(mutex_);
   auto next = std::chrono::steady_clock::now();
   while (!stop_requested_) {
+    if (auto stalls = check_handshakes(); !stalls.empty() && config_.on_handshake_stalled) {
+      lock.unlock();  // the handler may stop the service, which takes this lock
+      config_.on_handshake_stalled(stalls);
+      lock.lock();
+    }
     publish_report(stats::monotonic_ns());
     next += config_.period;
     const auto now = std::chrono::steady_clock::now();
@@ -140,6 +146,41 @@ void HealthPublisher::run() {
     }
     stop_cv_.wait_until(lock, next, [&] { return stop_requested_; });
   }
+}
+
+std::vector<StalledHandshake> HealthPublisher::check_handshakes() {
+  std::vector<StalledHandshake> stalls = participant_->stalled_handshakes(config_.handshake_timeout);
+  std::string peers;
+  for (const auto& s : stalls) {
+    peers += (peers.empty() ? "" : ", ") + (s.peer == s.guid ? s.peer : s.peer + " (" + s.guid + ")");
+  }
+  // The alarm lasts as long as the stall: a peer that leaves (a monitor joining again) ends it.
+  if (peers != handshake_alarm_) {
+    if (!peers.empty()) {
+      spdlog::error("{}/{}: DDS security handshake with {} not complete after {:.0f} s (Fast "
+                    "DDS 2.9.1's handshake race); no data crosses with {}",
+                    config_.pad_id, config_.instance, peers,
+                    std::chrono::duration<double>(stalls.front().age).count(),
+                    stalls.size() == 1 ? "it" : "them");
+      ++errors_;
+    } else {
+      spdlog::info("{}/{}: the stalled security handshake is over (the peer left)",
+                   config_.pad_id, config_.instance);
+    }
+    handshake_alarm_ = peers;
+  }
+  std::erase_if(stalls, [](const StalledHandshake& s) { return !stall_warrants_restart(s); });
+  if (stalls.empty() || handshake_stall_handled_) return {};
+  handshake_stall_handled_ = true;
+  return stalls;
+}
+
+std::function<void(const std::vector<StalledHandshake>&)> restart_on_stalled_handshake(
+    ShutdownSignal& shutdown) {
+  return [&shutdown](const std::vector<StalledHandshake>& stalls) {
+    spdlog::error("restarting: a new participant handshakes anew with {}", stalls.front().peer);
+    shutdown.request_restart();
+  };
 }
 
 void HealthPublisher::publish_report(std::int64_t now_ns) {
@@ -178,8 +219,13 @@ void HealthPublisher::publish_report(std::int64_t now_ns) {
   report.rss_bytes(usage.rss_bytes);
   report.peak_rss_bytes(usage.peak_rss_bytes);
   report.uptime_ns(now_ns - start_ns_);
-  report.level(level_);
-  report.message(message_);
+  if (handshake_alarm_.empty()) {
+    report.level(level_);
+    report.message(message_);
+  } else {
+    report.level(msg::HEALTH_ERROR);
+    report.message(bounded("security handshake stalled with " + handshake_alarm_, kMaxMessage));
+  }
   report.errors_total(errors_);
   report.skips_total(skips_);
   for (const auto& [name, source] : counters_) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
@@ -11,6 +12,7 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <map>
 #include <mmeloc/dds/participant.hpp>
+#include <sstream>
 #include <system_error>
 
 #include <unistd.h>  // access()
@@ -113,6 +115,65 @@ SecurityFiles SecurityFiles::in_directory(const std::filesystem::path& dir, cons
           dir / "governance.p7s",         dir / ("permissions_" + who + ".p7s")};
 }
 
+namespace {
+
+// Feeds a secured participant's HandshakeWatch from the library's discovery and authentication
+// callbacks (both on the discovery thread).
+class SecureDiscoveryListener final : public fdds::DomainParticipantListener {
+ public:
+  explicit SecureDiscoveryListener(HandshakeWatch& watch) : watch_(watch) {}
+
+  void on_participant_discovery(fdds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    const std::string guid = text(info.info.m_guid);
+    switch (info.status) {
+      case Info::DISCOVERED_PARTICIPANT:
+      case Info::CHANGED_QOS_PARTICIPANT:  // a name first announced late is filled in
+        watch_.discovered(guid, info.info.m_participantName.to_string(),
+                          HandshakeWatch::Clock::now());
+        break;
+      case Info::REMOVED_PARTICIPANT:
+      case Info::DROPPED_PARTICIPANT:
+        watch_.removed(guid);
+        break;
+      default:
+        break;
+    }
+  }
+
+  void onParticipantAuthentication(
+      fdds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo;
+    const std::string guid = text(info.guid);
+    if (info.status == Info::AUTHORIZED_PARTICIPANT) {
+      const auto done = watch_.authorized(guid, HandshakeWatch::Clock::now());
+      const double took_s = std::chrono::duration<double>(done.took).count();
+      // A handshake is three messages and a few ECDSA / DH operations, milliseconds; a slow one
+      // says the machine is overloaded or messages were lost and resent.
+      if (took_s > 1.0) {
+        spdlog::info("dds: security handshake with {} took {:.1f} s", done.peer, took_s);
+      } else {
+        spdlog::debug("dds: security handshake with {} took {:.3f} s", done.peer, took_s);
+      }
+    } else {
+      watch_.refused(guid, HandshakeWatch::Clock::now());
+      spdlog::warn("dds: participant {} failed authentication (no or invalid certificates)", guid);
+    }
+  }
+
+ private:
+  static std::string text(const eprosima::fastrtps::rtps::GUID_t& guid) {
+    std::ostringstream s;
+    s << guid;
+    return s.str();
+  }
+  HandshakeWatch& watch_;
+};
+
+}  // namespace
+
 namespace detail {
 
 /// The DDS participant and the entities shared by all writers and readers of a process.
@@ -138,8 +199,11 @@ class ParticipantCore {
     }
     if (config.security) add_security_properties(*config.security, qos);
     if (config.shm_segment_bytes > 0) set_shm_segment(config.shm_segment_bytes, qos);
-    participant_ =
-        factory->create_participant(static_cast<fdds::DomainId_t>(config.domain_id), qos);
+    if (config.security) listener_ = std::make_unique<SecureDiscoveryListener>(handshakes_);
+    // No status is routed to the participant listener: entities have listeners of their own, and
+    // discovery and authentication callbacks are not masked.
+    participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(config.domain_id),
+                                               qos, listener_.get(), fdds::StatusMask::none());
     if (participant_ == nullptr) {
       throw DdsError("cannot create DDS participant with profile '" + config.profile +
                      "' in domain " + std::to_string(config.domain_id));
@@ -153,6 +217,8 @@ class ParticipantCore {
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
+
+  const HandshakeWatch& handshakes() const { return handshakes_; }
 
   ParticipantCore(const ParticipantCore&) = delete;
   ParticipantCore& operator=(const ParticipantCore&) = delete;
@@ -273,6 +339,8 @@ class ParticipantCore {
   }
 
   int domain_id_;
+  HandshakeWatch handshakes_;  // before the listener and the participant, which report into it
+  std::unique_ptr<SecureDiscoveryListener> listener_;
   fdds::DomainParticipant* participant_ = nullptr;
   std::mutex mutex_;
   std::map<std::string, fdds::Topic*, std::less<>> topics_;
@@ -514,6 +582,11 @@ void Participant::load_profiles(const std::filesystem::path& file) {
 }
 
 int Participant::domain_id() const { return core_->domain_id(); }
+
+std::vector<StalledHandshake> Participant::stalled_handshakes(
+    std::chrono::nanoseconds timeout) const {
+  return core_->handshakes().stalled(HandshakeWatch::Clock::now(), timeout);
+}
 
 eprosima::fastdds::dds::DomainParticipant* Participant::native() const { return core_->native(); }
 

@@ -116,6 +116,20 @@ void ShutdownSignal::request() {
   requested_cv_.notify_all();
 }
 
+void ShutdownSignal::request_restart() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    requested_ = true;
+    restart_ = true;
+  }
+  requested_cv_.notify_all();
+}
+
+bool ShutdownSignal::restart_requested() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return restart_;
+}
+
 int ShutdownSignal::signal_number() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return signal_number_;

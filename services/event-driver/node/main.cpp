@@ -113,7 +113,8 @@ int main(int argc, char** argv) {
     std::array<std::atomic<std::uint64_t>, ed::kFileOpenErrors.size() + 1> open_errors{};
     mdds::HealthPublisher health(participant,
                                  {.service = "event-driver", .pad_id = dds_cfg.pad_id,
-                                  .instance = "event-driver"},
+                                  .instance = "event-driver",
+         .on_handshake_stalled = mdds::restart_on_stalled_handshake(shutdown)},
                                  partition);
     health.add_output(writer);
     health.add_counter("events_published", [&] { return events_published.load(); });
@@ -133,8 +134,8 @@ int main(int argc, char** argv) {
     health.add_counter("input_read_errors", [&] { return read_errors.load(); });
     health.start();
     health.set_status(msg::HEALTH_OK, "source " + ed::to_string(params.source));
-    if (!mdds::wait_for_subscribers(wait, health, std::chrono::seconds(10), writer)) {
-      spdlog::warn("event-driver: {} subscriber(s) / {} monitor(s) not matched after 10 s",
+    if (!mdds::wait_for_subscribers(wait, health, mdds::kSubscriberWaitTimeout, shutdown, writer)) {
+      spdlog::warn("event-driver: {} subscriber(s) / {} monitor(s) not matched in time",
                    wait.subscribers, wait.monitors);
     }
 
@@ -258,6 +259,6 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(events_published.load()),
                 static_cast<unsigned long long>(counters.overflow_slices_total),
                 shutdown.requested() ? "stopped by signal" : "source complete");
-    return app::ExitCode::kOk;
+    return shutdown.restart_requested() ? app::ExitCode::kRestart : app::ExitCode::kOk;
   });
 }

@@ -83,7 +83,8 @@ int main(int argc, char** argv) {
         mdds::topics::kImu, mdds::profiles::kSensorStream, partition);
     mdds::HealthPublisher health(
         participant,
-        {.service = "flight-link", .pad_id = dds_cfg.pad_id, .instance = "flight-link"}, partition);
+        {.service = "flight-link", .pad_id = dds_cfg.pad_id, .instance = "flight-link",
+         .on_handshake_stalled = mdds::restart_on_stalled_handshake(shutdown)}, partition);
 
     auto location_reader = participant.make_reader<msg::DroneLocationPubSubType>(
         mdds::topics::kDroneLocation, mdds::profiles::kEstimate, partition,
@@ -205,6 +206,6 @@ int main(int argc, char** argv) {
         static_cast<unsigned long long>(lc.imu_out),
         static_cast<unsigned long long>(lc.landing_targets_out),
         static_cast<unsigned long long>(lc.link_losses), shutdown.signal_number());
-    return app::ExitCode::kOk;
+    return shutdown.restart_requested() ? app::ExitCode::kRestart : app::ExitCode::kOk;
   });
 }

@@ -76,7 +76,8 @@ int main(int argc, char** argv) {
     auto writer = participant.make_writer<msg::DroneLocationPubSubType>(
         mdds::topics::kDroneLocation, mdds::profiles::kEstimate, partition);
     mdds::HealthPublisher health(
-        participant, {.service = "optimizer", .pad_id = dds_cfg.pad_id, .instance = "optimizer"},
+        participant, {.service = "optimizer", .pad_id = dds_cfg.pad_id, .instance = "optimizer",
+         .on_handshake_stalled = mdds::restart_on_stalled_handshake(shutdown)},
         partition);
 
     // Publishes `out` (caller holds `mutex`); `input` is the triggering measurement's header.
@@ -177,6 +178,6 @@ int main(int argc, char** argv) {
         static_cast<unsigned long long>(skipped.load()),
         static_cast<unsigned long long>(predictions_out.load()),
         static_cast<unsigned long long>(imu_in.load()), shutdown.signal_number());
-    return app::ExitCode::kOk;
+    return shutdown.restart_requested() ? app::ExitCode::kRestart : app::ExitCode::kOk;
   });
 }

@@ -104,13 +104,14 @@ int main(int argc, char** argv) {
         mdds::topics::kRadar, mdds::profiles::kSensorStream, partition);
     mdds::HealthPublisher health(participant,
                                  {.service = "radar-driver", .pad_id = dds_cfg.pad_id,
-                                  .instance = "radar-driver"},
+                                  .instance = "radar-driver",
+         .on_handshake_stalled = mdds::restart_on_stalled_handshake(shutdown)},
                                  partition);
     health.add_output(writer);
     health.start();
     health.set_status(msg::HEALTH_OK, std::string("source ") + rd::to_string(source));
-    if (!mdds::wait_for_subscribers(wait, health, std::chrono::seconds(10), writer)) {
-      spdlog::warn("radar-driver: {} subscriber(s) / {} monitor(s) not matched after 10 s",
+    if (!mdds::wait_for_subscribers(wait, health, mdds::kSubscriberWaitTimeout, shutdown, writer)) {
+      spdlog::warn("radar-driver: {} subscriber(s) / {} monitor(s) not matched in time",
                    wait.subscribers, wait.monitors);
     }
 
@@ -200,6 +201,6 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(seq),
                 static_cast<unsigned long long>(counters.parse_errors_total),
                 shutdown.requested() ? "stopped by signal" : "source complete");
-    return app::ExitCode::kOk;
+    return shutdown.restart_requested() ? app::ExitCode::kRestart : app::ExitCode::kOk;
   });
 }

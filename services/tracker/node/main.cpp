@@ -149,7 +149,8 @@ int main(int argc, char** argv) {
 
     mdds::HealthPublisher health(participant,
                                  {.service = "tracker", .pad_id = dds_cfg.pad_id,
-                                  .instance = "tracker"},
+                                  .instance = "tracker",
+         .on_handshake_stalled = mdds::restart_on_stalled_handshake(shutdown)},
                                  partition);
     health.add_input(events_reader);
     health.add_input(radar_reader);
@@ -219,6 +220,6 @@ int main(int argc, char** argv) {
           static_cast<unsigned long long>(c.radar_points_inconsistent),
           static_cast<unsigned long long>(c.clock_resets));
     }
-    return app::ExitCode::kOk;
+    return shutdown.restart_requested() ? app::ExitCode::kRestart : app::ExitCode::kOk;
   });
 }

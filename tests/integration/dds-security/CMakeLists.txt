@@ -13,3 +13,10 @@ mmeloc_add_unit_test(NAME mmeloc_dds_wire_tests
   LINK mmeloc::dds
   LABEL integration
   TIMEOUT 120)
+
+# A secured peer that announces itself and then answers no handshake (test_dds_security.cpp).
+add_executable(mmeloc_dds_stopped_peer stopped_peer.cpp)
+target_link_libraries(mmeloc_dds_stopped_peer PRIVATE mmeloc::dds)
+add_dependencies(mmeloc_dds_security_tests mmeloc_dds_stopped_peer)
+target_compile_definitions(mmeloc_dds_security_tests PRIVATE
+  MMELOC_STOPPED_PEER="$<TARGET_FILE:mmeloc_dds_stopped_peer>")

@@ -3,8 +3,14 @@
 // THEN the pad A radar-driver and tracker exchange radar scans; a participant with no certificate
 //      reaches no secure reader; the radar-driver may not publish locations nor pad B's radar;
 //      a tampered permissions file and one signed with the participant's own identity key are
-//      refused; missing files are named. (The wire capture is test_dds_wire.cpp.)
+//      refused; missing files are named; a secured peer that answers no handshake is reported
+//      as a stalled handshake (and only that one: authenticated and refused peers are not), and
+//      the service's health turns to error and asks for a restart. (The wire capture is
+//      test_dds_wire.cpp.)
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 
@@ -13,10 +19,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <mmeloc/dds/health_publisher.hpp>
 #include <mmeloc/dds/participant.hpp>
 #include <mmeloc/dds/partition.hpp>
 #include <mmeloc/dds/profiles.hpp>
 #include <mmeloc/dds/topics.hpp>
+#include <mutex>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -57,6 +65,9 @@ TEST_F(DdsSecurity, GivenValidIdentitiesThenRadarScansCross) {
     std::this_thread::sleep_for(20ms);
   }
   EXPECT_GE(received.load(), 5);
+  // Each authenticated the other: no handshake is pending on either side.
+  EXPECT_TRUE(radar.stalled_handshakes(0ns).empty());
+  EXPECT_TRUE(tracker.stalled_handshakes(0ns).empty());
 }
 
 TEST_F(DdsSecurity, GivenNoCertificateThenNoSecureReaderMatchesIt) {
@@ -79,6 +90,56 @@ TEST_F(DdsSecurity, GivenNoCertificateThenNoSecureReaderMatchesIt) {
   EXPECT_EQ(received.load(), 0);
   EXPECT_EQ(reader.counters().matched, 0);
   EXPECT_EQ(locations.counters().matched, 0);
+  // The intruder failed authentication: refused, which is not a stalled handshake.
+  EXPECT_TRUE(tracker.stalled_handshakes(0ns).empty());
+}
+
+TEST_F(DdsSecurity, GivenAPeerThatAnswersNoHandshakeThenItsHandshakeIsReportedStalled) {
+  Participant tracker(config("A", "tracker"));
+  std::atomic<int> calls{0};
+  std::vector<StalledHandshake> handed;
+  std::mutex handed_mutex;
+  HealthPublisher health(tracker,
+                         {.service = "tracker",
+                          .pad_id = "A",
+                          .period = 100ms,
+                          .handshake_timeout = 1s,
+                          .on_handshake_stalled =
+                              [&](const std::vector<StalledHandshake>& s) {
+                                std::lock_guard<std::mutex> lock(handed_mutex);
+                                handed = s;
+                                ++calls;
+                              }},
+                         pad_partition("A"));
+  health.start();
+  // The peer: announced, then stopped before any handshake message could be answered.
+  const std::string domain = std::to_string(domain_);
+  const std::string certs = g_certs.string();
+  std::vector<char*> argv{const_cast<char*>(MMELOC_STOPPED_PEER), const_cast<char*>(certs.c_str()),
+                          const_cast<char*>("A"), const_cast<char*>("optimizer"),
+                          const_cast<char*>(domain.c_str()), nullptr};
+  pid_t pid = -1;
+  ASSERT_EQ(posix_spawn(&pid, MMELOC_STOPPED_PEER, nullptr, nullptr, argv.data(), environ), 0);
+  std::vector<StalledHandshake> stalls;
+  for (auto until = std::chrono::steady_clock::now() + 20s;
+       stalls.empty() && std::chrono::steady_clock::now() < until;) {
+    std::this_thread::sleep_for(100ms);
+    stalls = tracker.stalled_handshakes(1s);
+  }
+  for (auto until = std::chrono::steady_clock::now() + 5s;
+       calls.load() == 0 && std::chrono::steady_clock::now() < until;) {
+    std::this_thread::sleep_for(50ms);
+  }
+  std::this_thread::sleep_for(300ms);  // a second stall report would come by now
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  ASSERT_EQ(stalls.size(), 1u) << "the stopped peer's handshake was not reported stalled";
+  EXPECT_EQ(stalls[0].peer, "A/optimizer");
+  EXPECT_GE(stalls[0].age, 1s);
+  EXPECT_EQ(calls.load(), 1);  // once, however long the stall lasts
+  std::lock_guard<std::mutex> lock(handed_mutex);
+  ASSERT_EQ(handed.size(), 1u);
+  EXPECT_EQ(handed[0].peer, "A/optimizer");
 }
 
 TEST_F(DdsSecurity, GivenRadarDriverIdentityThenOnlyItsOwnTopicInItsOwnPad) {

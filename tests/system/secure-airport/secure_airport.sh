@@ -62,17 +62,19 @@ cat "$tmp/alone.out"
 grep -q "$tmp/empty/identity_ca.pem" "$tmp/alone.out" || fail "the tracker did not name the missing file"
 
 # 2. With the airport's certificates: the chain runs secured, the services started 1 s apart
-# (secure.yaml start_interval_s). Started all at once, Debian's Fast DDS 2.9.1 now and then leaves
-# a pair of secured participants whose handshake never completes (an upstream data race fixed in
-# 2.9.2, eProsima/Fast-DDS#3362): 3 launches of 5 here, 0 of 6 with the stagger. Should such a
-# launch still happen, it is reported as a finding and run once more; a second one fails.
+# (secure.yaml start_interval_s). Debian's Fast DDS 2.9.1 now and then leaves a pair of secured
+# participants whose handshake never completes (an upstream data race fixed in 2.9.2,
+# eProsima/Fast-DDS#3362): 3 launches of 5 started all at once, rarer with the stagger, and under
+# two busy loops several pairs in most launches. Each service watches its handshakes and restarts
+# when one stalls (exit 75, restarted by the launcher), the monitor joins again: one launch must
+# pass, whatever stalled on the way (the stalls and restarts are printed).
 bash deploy/security/make-certs.sh --out "$tmp/certs" --pads A > /dev/null || fail "make-certs.sh"
 grep -q "^start_interval_s: 1.0" "$tmp/secure.yaml" || fail "secure.yaml does not stagger the starts"
 local_profile=(--domain "$domain" --participant-profile mmeloc_participant_local)
 count() { awk -v t="$1" '$1 == t && $2 == "A" { n += $4 } END { print n + 0 }' "$tmp/info"; }
-finding() {  # a launch in which some secured pair never matched: reported, then run again
+finding() {  # a launch in which some secured pair never matched
   echo "FINDING (attempt $1): $2"
-  grep "not matched after" "$tmp/launch.out"
+  grep "not matched in time\|handshake" "$tmp/launch.out"
   [ -n "$launch_pid" ] && { wait "$launch_pid"; launch_pid=; }
   return 2
 }
@@ -83,7 +85,7 @@ secure_run() {  # attempt: 0 = every check passed, 2 = something never matched, 
     --log-dir "$tmp/log" > "$tmp/launch.out" 2>&1 &
   launch_pid=$!
   if ! "$topic" status --once --wait 60 "${local_profile[@]}" --security-dir "$tmp/certs" \
-    --require A/tracker,A/optimizer,A/radar-driver,A/event-driver,A/world-sim > "$tmp/status"; then
+    --require A/tracker,A/optimizer,A/radar-driver,A/event-driver,A/world-sim > "$tmp/status" 2>&1; then
     cat "$tmp/status"
     finding "$1" "not every secured service reported healthy to the airport monitor"
     return 2
@@ -109,7 +111,9 @@ secure_run() {  # attempt: 0 = every check passed, 2 = something never matched, 
   [ -z "$missing" ] && return 0
   finding "$1" "nothing on$missing in the secure recording"
 }
-secure_run 1 || { secure_run 2 || fail "secured endpoints did not all match in two launches"; }
+secure_run 1 || fail "secured endpoints did not all match, stalled handshakes and restarts included"
+echo "stalled handshakes recovered in this launch (restarts, a monitor joining again):"
+grep "handshake with .* not complete\|restart [0-9]* of\|joining again" "$tmp/launch.out" "$tmp/status" || echo "  none"
 # The secured run evaluated from its recording (the over-DDS evaluation): it located the drone,
 # and every secured service's CPU and memory came through.
 "$evaluate" recording "$tmp/secure.bag" > "$tmp/evaluation" 2>&1 ||

@@ -6,6 +6,7 @@ mmeloc_add_unit_test(NAME mmeloc_dds_unit_tests
     test_shutdown_signal.cpp
     test_node_config.cpp
     test_node_cli.cpp
+    test_handshake_watch.cpp
   LINK mmeloc::dds mmeloc::config CLI11::CLI11
   LABEL unit
   TIMEOUT 30)

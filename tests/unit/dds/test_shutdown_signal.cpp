@@ -44,6 +44,24 @@ TEST(ShutdownSignal, RequestFromAnotherThreadWakesTheWaiter) {
   EXPECT_EQ(shutdown.signal_number(), 0);
 }
 
+TEST(ShutdownSignal, RestartRequestWakesTheWaiterAndIsRemembered) {
+  ShutdownSignal shutdown;
+  EXPECT_FALSE(shutdown.restart_requested());
+  std::thread worker([&] { shutdown.request_restart(); });
+  EXPECT_TRUE(shutdown.wait_for(10s));
+  worker.join();
+  EXPECT_TRUE(shutdown.requested());
+  EXPECT_TRUE(shutdown.restart_requested());
+  EXPECT_EQ(shutdown.signal_number(), 0);
+}
+
+TEST(ShutdownSignal, PlainRequestIsNotARestart) {
+  ShutdownSignal shutdown;
+  shutdown.request();
+  EXPECT_TRUE(shutdown.requested());
+  EXPECT_FALSE(shutdown.restart_requested());
+}
+
 TEST(ShutdownSignal, WaitForTimesOutWithoutARequest) {
   ShutdownSignal shutdown;
   const auto begin = std::chrono::steady_clock::now();

@@ -12,6 +12,9 @@ enum class ExitCode : int {
   kRuntimeError = 1,  ///< failed while running (I/O, DDS entity creation, ...)
   kConfigError = 2,   ///< bad command line or configuration file: fix the input and rerun
   kInputError = 3,    ///< a data file given on the command line cannot be used
+  /// A transient failure that a fresh start cures (EX_TEMPFAIL): a DDS security handshake that
+  /// never completed. Restart policies (mmeloc-launch, compose on-failure) start it again.
+  kRestart = 75,
 };
 
 /// Runs `body`, mapping exceptions to exit codes: config::ConfigError and CLI errors to

@@ -23,6 +23,7 @@
 #include <functional>
 #include <mmeloc/dds/node_cli.hpp>
 #include <mmeloc/dds/participant.hpp>
+#include <mmeloc/dds/shutdown_signal.hpp>
 #include <mmeloc/stats/stats.hpp>
 #include <mutex>
 #include <string>
@@ -38,7 +39,19 @@ struct HealthConfig {
   std::string
       instance;  ///< name within the pad; empty = service. Published as "<pad_id>/<instance>"
   std::chrono::nanoseconds period = std::chrono::seconds(1);  ///< [ns] report period
+  /// [ns] how long a secured peer may stay discovered and not authenticated (handshake_watch.hpp)
+  std::chrono::nanoseconds handshake_timeout = kHandshakeTimeout;
+  /// Called once, on the health thread, with the stalls that warrant a restart
+  /// (stall_warrants_restart) when the first is seen. Reports are HEALTH_ERROR, naming the peers,
+  /// for as long as any handshake is stalled (a monitor's too), whatever the service's own status.
+  /// restart_on_stalled_handshake() is what a service passes; empty: report only.
+  std::function<void(const std::vector<StalledHandshake>&)> on_handshake_stalled;
 };
+
+/// The handler of a service: logs the stalled peers and requests a restart (a new participant
+/// handshakes anew with every peer).
+std::function<void(const std::vector<StalledHandshake>&)> restart_on_stalled_handshake(
+    ShutdownSignal& shutdown);
 
 /// Cumulative traffic of one topic as its source reports it.
 struct FlowCounts {
@@ -109,8 +122,14 @@ class HealthPublisher {
   };
   void run();
   void publish_report(std::int64_t now_ns);
+  /// Updates the stall alarm; returns the stalls to hand to on_handshake_stalled the first time
+  /// one warranting a restart is seen (mutex_ held).
+  std::vector<StalledHandshake> check_handshakes();
 
   HealthConfig config_;
+  const Participant* participant_;
+  std::string handshake_alarm_;  // the peers of the current stall, empty when none
+  bool handshake_stall_handled_ = false;
   Writer<msg::ServiceHealth> writer_;
   const std::int64_t start_ns_;
   mutable std::mutex mutex_;  // guards everything below
@@ -132,21 +151,32 @@ class HealthPublisher {
   std::thread thread_;
 };
 
+/// [ns] How long a source waits for its subscribers: twice the handshake timeout, so that a
+/// handshake that stalled is called so (and the source restarts, see the overload below) before
+/// the source gives up waiting and publishes to whoever is there.
+inline constexpr std::chrono::nanoseconds kSubscriberWaitTimeout = 2 * kHandshakeTimeout;
+
 /// Waits as `wait` asks (node_cli.hpp), `timeout` at most in all, for a source's data `writers`
-/// and its `health` (started). True when everything asked for was matched and heard.
+/// and its `health` (started), and no longer once `shutdown` is requested (a restart for a stalled
+/// handshake). True when everything asked for was matched and heard.
 template <class... Writers>
 bool wait_for_subscribers(const SubscriberWait& wait, const HealthPublisher& health,
-                          std::chrono::nanoseconds timeout, const Writers&... writers) {
+                          std::chrono::nanoseconds timeout, const ShutdownSignal& shutdown,
+                          const Writers&... writers) {
+  using namespace std::chrono_literals;
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  const auto left = [&] {
-    return std::max(std::chrono::nanoseconds{0},
-                    std::chrono::duration_cast<std::chrono::nanoseconds>(
-                        deadline - std::chrono::steady_clock::now()));
-  };
-  bool ok = true;
-  if (wait.subscribers > 0) ok = (writers.wait_for_matched(wait.subscribers, left()) && ...);
-  if (ok && wait.monitors > 0) ok = health.wait_until_heard(wait.monitors, left());
-  return ok;
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(
+        deadline - std::chrono::steady_clock::now());
+    // Short slices so that a shutdown is seen promptly; each slice asks everything again.
+    const std::chrono::nanoseconds slice = std::clamp(left, std::chrono::nanoseconds{0},
+                                                      std::chrono::nanoseconds{200ms});
+    bool ok = true;
+    if (wait.subscribers > 0) ok = (writers.wait_for_matched(wait.subscribers, slice) && ...);
+    if (ok && wait.monitors > 0) ok = health.wait_until_heard(wait.monitors, slice);
+    if (ok) return true;
+    if (left <= std::chrono::nanoseconds{0} || shutdown.requested()) return false;
+  }
 }
 
 }  // namespace mmeloc::dds

@@ -29,6 +29,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <mmeloc/dds/handshake_watch.hpp>
 #include <mmeloc/dds/profiles.hpp>
 #include <mutex>
 #include <stdexcept>
@@ -36,6 +37,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace mmeloc::dds {
 
@@ -402,6 +404,9 @@ class Participant {
   static void load_profiles(const std::filesystem::path& file);
 
   int domain_id() const;
+  /// Secured peers discovered at least `timeout` ago whose security handshake has not completed
+  /// (handshake_watch.hpp); always empty without security.
+  std::vector<StalledHandshake> stalled_handshakes(std::chrono::nanoseconds timeout) const;
   /// The Fast DDS participant, for what this wrapper does not cover (do not delete it).
   eprosima::fastdds::dds::DomainParticipant* native() const;
 

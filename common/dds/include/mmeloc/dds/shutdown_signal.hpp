@@ -39,6 +39,10 @@ class ShutdownSignal {
   bool requested() const;
   /// Requests shutdown from inside the program (e.g. a fatal error in a worker).
   void request();
+  /// Requests shutdown and asks to be started again: the program ends with ExitCode::kRestart,
+  /// which the launcher's and compose's on-failure policies restart (a stalled DDS handshake).
+  void request_restart();
+  bool restart_requested() const;
   /// The signal that requested shutdown, 0 if none (request() or not requested).
   int signal_number() const;
 
@@ -48,6 +52,7 @@ class ShutdownSignal {
   mutable std::mutex mutex_;
   mutable std::condition_variable requested_cv_;
   bool requested_ = false;
+  bool restart_ = false;
   int signal_number_ = 0;
   sigset_t previous_mask_{};
   int signal_fd_ = -1;
