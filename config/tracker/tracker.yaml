@@ -150,7 +150,9 @@ landing:
   # or manoeuvres at 0.3-2 m/s.
   hover_speed_max_mps: 0.2    # [m/s]
   descent_rate_min_mps: 0.15  # [m/s]
-  switch_slices: 50           # [slices] a better landing candidate must win 50 ms in a row
+  # [slices] a better landing candidate must win this long in a row: one motion window, so that
+  # its better class rests on a whole fit, not on the excursion of a fit that shares most samples.
+  switch_slices: 300
   nominal_range_m: 4.0        # [m] range for image speeds before any radar range
 
 input:

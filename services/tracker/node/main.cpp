@@ -188,6 +188,7 @@ int main(int argc, char** argv) {
                        core_counter(&tracker::Counters::slices_without_radar));
     health.add_counter("radar_only_measurements",
                        core_counter(&tracker::Counters::radar_only_measurements));
+    health.add_counter("track_switches", core_counter(&tracker::Counters::track_switches));
     health.start();
     health.set_status(msg::HEALTH_OK, "tracking");
     spdlog::info("tracker: pad {} running", dds_cfg.pad_id);

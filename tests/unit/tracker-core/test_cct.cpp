@@ -224,6 +224,54 @@ TEST(Cct, GivenTwoDronesOneDescendingOneHoveringWhenTrackedThenTheDescendingOneL
   EXPECT_EQ(pd->track_ids[4], hover_id);
 }
 
+TEST(Cct, GivenTheLandingDroneVanishesBesideAHoveringOneThenNoInstantSwitchAndTheSwitchIsFlagged) {
+  // GIVEN a descending drone chosen as the landing one beside a hovering drone
+  Scene scene;
+  SimDrone landing = drone_at(-0.7, 0.0, 4.0);
+  landing.v_E = {0.0, 0.0, -0.5};
+  SimDrone hovering = drone_at(0.8, 0.1, 3.5);
+  hovering.rev_per_s = 110.0;
+  scene.drones = {landing, hovering};
+  std::vector<std::pair<std::int64_t, DroneMeasurement>> ms;
+  scene.on_slice = [&](std::int64_t t, const std::optional<DroneMeasurement>& m) {
+    if (m) ms.emplace_back(t, *m);
+  };
+  scene.run(0.5);
+  ASSERT_FALSE(ms.empty());
+  const std::uint32_t landing_id = ms.back().second.track_id;
+  for (const auto& [t, m] : ms) EXPECT_FALSE(m.flags & flags::kTrackSwitched);
+  // WHEN the landing drone vanishes (it left the view; its events and echoes stop)
+  ms.clear();
+  const std::int64_t gone_ns = scene.now_ns();
+  scene.drones = {hovering};
+  scene.run(1.0);
+  // THEN the hovering drone, known not to be the landing one, is not measured at once: only after
+  // it has been the only drone for switch_slices (300 ms) after the landing track ended, and its
+  // first measurement says that the track changed
+  const auto& cam = scene.camera();
+  const Eigen::Vector2d hover_px = *cam.project(hovering.at(0.0));
+  std::optional<std::int64_t> first_hover_ns;
+  int flagged = 0;
+  for (const auto& [t, m] : ms) {
+    if (m.track_id == landing_id) {
+      EXPECT_LT(t - gone_ns, 150'000'000) << "the lost track coasts briefly, then ends";
+      continue;
+    }
+    EXPECT_NEAR(m.box_cx, hover_px.x(), 6.0);
+    EXPECT_NEAR(m.box_cy, hover_px.y(), 6.0);
+    if (!first_hover_ns) {
+      first_hover_ns = t;
+      EXPECT_TRUE(m.flags & flags::kTrackSwitched);
+    } else {
+      flagged += (m.flags & flags::kTrackSwitched) != 0;
+    }
+  }
+  ASSERT_TRUE(first_hover_ns.has_value()) << "the only drone left becomes the landing one";
+  EXPECT_GE(*first_hover_ns - gone_ns, 300'000'000);
+  EXPECT_EQ(flagged, 0) << "one switch, flagged once";
+  EXPECT_EQ(scene.cct().counters().track_switches, 1u);
+}
+
 TEST(Cct, GivenAThrownBallWithARadarEchoWhenTrackedThenAnObjectButNotADrone) {
   Scene scene;
   SimBall ball;

@@ -1,6 +1,8 @@
 // GIVEN drone candidates with hand-set motion WHEN the landing drone is chosen THEN descending
-// beats moving beats hovering, the choice is kept against challengers for switch_slices, a single
-// drone is the landing one at once, and several wait until their motion is known.
+// beats moving beats hovering, a rate within two standard errors of its threshold does not make a
+// class, the choice is kept against challengers for switch_slices, a single drone is the landing
+// one at once, several wait until their motion is known, and a lost landing drone is handed to a
+// newly found track at once but to a drone tracked beside it only after switch_slices.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -86,9 +88,43 @@ TEST(LandingSelector, GivenAChallengerThatDoesNotWinLongEnoughWhenChosenThenNoSw
   }
 }
 
-TEST(LandingSelector, GivenTheLandingDroneGoneWhenChosenThenTheBestRemainingAtOnce) {
-  LandingSelector s(LandingParams{});
+TEST(LandingSelector, GivenRatesWithinTwoStandardErrorsOfTheThresholdsThenNoClassFromNoise) {
+  const LandingSelector s(LandingParams{});  // descent 0.15 m/s, hover 0.2 m/s
+  LandingCandidate noisy = cand(1, -0.25, 0.25);
+  noisy.range_rate_se_mps = 0.1;  // -0.25 + 2 x 0.1 = -0.05: not below -0.15
+  noisy.speed_se_mps = 0.1;       // 0.25 - 2 x 0.1 = 0.05: not above 0.2
+  EXPECT_EQ(s.classify(noisy), MotionClass::kHovering);
+  LandingCandidate descending = cand(1, -0.5, 0.5);
+  descending.range_rate_se_mps = 0.1;  // -0.5 + 0.2 = -0.3 < -0.15
+  descending.speed_se_mps = 0.1;
+  EXPECT_EQ(s.classify(descending), MotionClass::kDescending);
+  LandingCandidate lateral = cand(1, 0.0, 0.6);
+  lateral.range_rate_se_mps = 0.1;
+  lateral.speed_se_mps = 0.1;  // 0.6 - 0.2 = 0.4 > 0.2
+  EXPECT_EQ(s.classify(lateral), MotionClass::kMoving);
+}
+
+TEST(LandingSelector, GivenTheLandingDroneLostWhenOnlyADroneTrackedBesideItRemainsThenItWaits) {
+  LandingParams p;
+  p.switch_slices = 10;
+  LandingSelector s(p);
   EXPECT_EQ(s.select(std::vector<LandingCandidate>{cand(1, -0.5, 0.5), cand(2, 0, 0)}), 1u);
-  EXPECT_EQ(s.select(std::vector<LandingCandidate>{cand(2, 0, 0)}), 2u);
+  // Track 1 ends (clipped at the border): drone 2 was known not to be the landing one.
+  const std::vector<LandingCandidate> alone = {cand(2, 0, 0)};
+  for (int i = 1; i < 10; ++i) EXPECT_EQ(s.select(alone), std::nullopt) << i;
+  EXPECT_EQ(s.select(alone), 2u);  // still the only drone after switch_slices: the landing one
   EXPECT_EQ(s.select(std::vector<LandingCandidate>{}), std::nullopt);
+}
+
+TEST(LandingSelector, GivenTheLandingDroneLostWhenANewTrackAppearsThenTheNewTrackAtOnce) {
+  LandingParams p;
+  p.switch_slices = 10;
+  LandingSelector s(p);
+  EXPECT_EQ(s.select(std::vector<LandingCandidate>{cand(1, 0, 0.5), cand(2, 0, 0)}), 1u);
+  EXPECT_EQ(s.select(std::vector<LandingCandidate>{cand(2, 0, 0)}), std::nullopt);
+  // The drone found again under a new track id, hovering for now: it, not the known other one.
+  EXPECT_EQ(s.select(std::vector<LandingCandidate>{cand(2, 0, 0), cand(5, 0, 0.05, 0.3)}), 5u);
+  for (int i = 0; i < 50; ++i) {
+    EXPECT_EQ(s.select(std::vector<LandingCandidate>{cand(2, 0, 0), cand(5, 0, 0.05, 0.3)}), 5u);
+  }
 }

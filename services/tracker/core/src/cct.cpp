@@ -20,8 +20,8 @@ std::int64_t ms_to_ns(double ms) { return static_cast<std::int64_t>(std::llround
 // two samples or a span under min_span_ns.
 template <class Ring, class Get>
 bool fit_slope(const Ring& r, std::int64_t t_min, std::int64_t min_span_ns, Get get, double& slope,
-               std::size_t* used = nullptr) {
-  double st = 0.0, sy = 0.0, stt = 0.0, sty = 0.0;
+               std::size_t* used = nullptr, double* slope_se = nullptr) {
+  double st = 0.0, sy = 0.0, stt = 0.0, sty = 0.0, syy = 0.0;
   std::size_t n = 0;
   std::int64_t t0 = 0, t_first = 0, t_last = 0;
   for (std::size_t i = 0; i < r.size; ++i) {
@@ -38,6 +38,7 @@ bool fit_slope(const Ring& r, std::int64_t t_min, std::int64_t min_span_ns, Get 
     sy += y;
     stt += t * t;
     sty += t * y;
+    syy += y * y;
     ++n;
   }
   if (used != nullptr) *used = n;
@@ -46,6 +47,13 @@ bool fit_slope(const Ring& r, std::int64_t t_min, std::int64_t min_span_ns, Get 
   const double den = dn * stt - st * st;
   if (!(den > 0.0)) return false;
   slope = (dn * sty - st * sy) / den;
+  if (slope_se != nullptr) {
+    // Standard error of the least-squares slope: residual variance over the spread of the times
+    // (infinite with two samples, which fit any line exactly).
+    const double s_tt = den / dn, s_ty = sty - st * sy / dn, s_yy = syy - sy * sy / dn;
+    const double rss = std::max(0.0, s_yy - slope * s_ty);
+    *slope_se = n > 2 ? std::sqrt(rss / (dn - 2.0) / s_tt) : std::numeric_limits<double>::infinity();
+  }
   return true;
 }
 
@@ -86,6 +94,7 @@ void Cct::reset_state() {
   radar_.reset();
   radar_targets_.reset();
   landing_target_id_.reset();
+  last_track_id_.reset();
   have_cue_box_ = false;
   have_cue_drone_ = false;
   selector_.reset();
@@ -311,29 +320,34 @@ void Cct::estimate_motion(Evidence& ev, const KfTrack& t, std::int64_t now_ns) c
   const std::int64_t span = ms_to_ns(params_.landing.motion_min_span_ms);
   const std::int64_t t_min = now_ns - window;
   const double D = ev.has_obs ? ev.obs.D_m : params_.landing.nominal_range_m;
-  double vx = 0.0, vy = 0.0, vs = 0.0;
+  double vx = 0.0, vy = 0.0, vs = 0.0, se_x = 0.0, se_y = 0.0, se_s = 0.0;
   const bool have_x = fit_slope(
-      *ev.centres, t_min, span, [](const CentreSample& s) { return s.cx; }, vx);
+      *ev.centres, t_min, span, [](const CentreSample& s) { return s.cx; }, vx, nullptr, &se_x);
   const bool have_y = fit_slope(
-      *ev.centres, t_min, span, [](const CentreSample& s) { return s.cy; }, vy);
+      *ev.centres, t_min, span, [](const CentreSample& s) { return s.cy; }, vy, nullptr, &se_y);
   const bool have_s = fit_slope(
-      *ev.centres, t_min, span, [](const CentreSample& s) { return s.size; }, vs);
+      *ev.centres, t_min, span, [](const CentreSample& s) { return s.size; }, vs, nullptr, &se_s);
   ev.motion_known = have_x && have_y;
   if (!ev.motion_known) return;
   // [m/s] image speed at the drone's range; f in px.
-  ev.lateral_speed = std::hypot(vx, vy) * D / calibration_.camera.fx;
-  double dD = 0.0;
+  const double px_to_mps = D / calibration_.camera.fx;
+  ev.lateral_speed = std::hypot(vx, vy) * px_to_mps;
+  ev.lateral_speed_se = std::hypot(se_x, se_y) * px_to_mps;
+  double dD = 0.0, se_D = 0.0;
   std::size_t n_ranges = 0;
   if (fit_slope(
-          *ev.ranges, t_min, span, [](const RangeSample& s) { return s.D_m; }, dD, &n_ranges) &&
+          *ev.ranges, t_min, span, [](const RangeSample& s) { return s.D_m; }, dD, &n_ranges,
+          &se_D) &&
       n_ranges >= 3) {
     ev.range_rate = dD;
+    ev.range_rate_se = se_D;
     ev.range_rate_known = true;
   } else if (have_s) {
     // Without radar history: the box scales as 1/D, so D'/D = -s'/s.
     const Box b = t.box();
     const double size = std::max(1.0, 0.5 * (b.w + b.h));
     ev.range_rate = -D * vs / size;
+    ev.range_rate_se = D * se_s / size;
     ev.range_rate_known = true;
   } else {
     ev.range_rate_known = false;
@@ -428,7 +442,13 @@ void Cct::select_landing() {
     c.motion_known = ev.motion_known;
     if (ev.motion_known) {
       c.range_rate_mps = ev.range_rate_known ? ev.range_rate : 0.0;
+      c.range_rate_se_mps = ev.range_rate_known ? ev.range_rate_se : 0.0;
       c.speed_mps = std::hypot(c.range_rate_mps, ev.lateral_speed);
+      // First-order propagation of both standard errors into the speed.
+      c.speed_se_mps = c.speed_mps > 0.0 ? std::hypot(c.range_rate_mps * c.range_rate_se_mps,
+                                                      ev.lateral_speed * ev.lateral_speed_se) /
+                                               c.speed_mps
+                                         : std::hypot(c.range_rate_se_mps, ev.lateral_speed_se);
     }
     const Eigen::Vector3d ray = camera_.back_project(tracks[k].box().centre());
     c.off_axis_rad = std::acos(std::clamp(ray.z(), -1.0, 1.0));
@@ -625,7 +645,19 @@ std::optional<DroneMeasurement> Cct::make_measurement(std::int64_t slice_end_ns,
   if (ev.radar_acquired) ++counters_.radar_acquired_measurements;
   have_measurement_ = true;
   last_measurement_ns_ = slice_end_ns;
+  note_identity(m);
   return m;
+}
+
+void Cct::note_identity(DroneMeasurement& m) {
+  // Another track than the last measurement's: a hand-over (the drone found again under a new
+  // track, the radar target and its event track) or another drone; either way never the same
+  // track silently.
+  if (last_track_id_ && *last_track_id_ != m.track_id) {
+    m.flags |= flags::kTrackSwitched;
+    ++counters_.track_switches;
+  }
+  last_track_id_ = m.track_id;
 }
 
 std::optional<DroneMeasurement> Cct::measure_radar_target(RadarScanE& scan) {
@@ -657,6 +689,7 @@ std::optional<DroneMeasurement> Cct::measure_radar_target(RadarScanE& scan) {
   m.confidence = confidence(0.0, 0.0, 0.0, true, false);
   ++counters_.radar_only_measurements;
   ++counters_.radar_acquired_measurements;
+  note_identity(m);
   return m;
 }
 
@@ -735,6 +768,7 @@ std::optional<DroneMeasurement> Cct::feed_radar(std::int64_t stamp_ns,
   m.association_score = 0.0f;
   m.confidence = confidence(landing_.micro, landing_.symmetry, 0.0, true, false);
   ++counters_.radar_only_measurements;
+  note_identity(m);
   return m;
 }
 

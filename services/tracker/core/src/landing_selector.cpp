@@ -1,23 +1,34 @@
 #include "mmeloc/tracker/landing_selector.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mmeloc::tracker {
 
 LandingSelector::LandingSelector(const LandingParams& params) : params_(params) {}
 
+namespace {
+// One-sided 97.7 % margin: a class needs its rate beyond the threshold by two standard errors.
+constexpr double kSignificance = 2.0;
+}  // namespace
+
 void LandingSelector::reset() {
   current_.reset();
   challenger_ = 0;
   challenger_slices_ = 0;
+  others_.clear();
 }
 
 MotionClass LandingSelector::classify(const LandingCandidate& c) const {
   if (!c.motion_known) return MotionClass::kUnknown;
-  if (std::isfinite(c.range_rate_mps) && c.range_rate_mps < -params_.descent_rate_min_mps) {
+  const auto or_zero = [](double v) { return std::isfinite(v) ? v : 0.0; };
+  if (std::isfinite(c.range_rate_mps) &&
+      c.range_rate_mps + kSignificance * or_zero(c.range_rate_se_mps) <
+          -params_.descent_rate_min_mps) {
     return MotionClass::kDescending;
   }
-  if (std::isfinite(c.speed_mps) && c.speed_mps > params_.hover_speed_max_mps) {
+  if (std::isfinite(c.speed_mps) &&
+      c.speed_mps - kSignificance * or_zero(c.speed_se_mps) > params_.hover_speed_max_mps) {
     return MotionClass::kMoving;
   }
   return MotionClass::kHovering;
@@ -39,12 +50,36 @@ bool LandingSelector::better(const LandingCandidate& a, const LandingCandidate& 
   return a.id < b.id;
 }
 
+bool LandingSelector::challenge(std::uint32_t id) {
+  if (challenger_ == id) {
+    ++challenger_slices_;
+  } else {
+    challenger_ = id;
+    challenger_slices_ = 1;
+  }
+  if (challenger_slices_ < params_.switch_slices) return false;
+  challenger_slices_ = 0;
+  return true;
+}
+
+void LandingSelector::remember_others(std::span<const LandingCandidate> drones) {
+  others_.clear();
+  for (const LandingCandidate& c : drones) {
+    if (c.id != *current_) others_.push_back(c.id);
+  }
+}
+
 std::optional<std::uint32_t> LandingSelector::select(std::span<const LandingCandidate> drones) {
-  const LandingCandidate* best = nullptr;
+  const auto known_other = [&](std::uint32_t id) {
+    return std::find(others_.begin(), others_.end(), id) != others_.end();
+  };
+  const LandingCandidate* best = nullptr;      // every drone
+  const LandingCandidate* best_new = nullptr;  // drones not tracked beside the lost landing one
   const LandingCandidate* cur = nullptr;
   bool any_unknown = false;
   for (const LandingCandidate& c : drones) {
     if (best == nullptr || better(c, *best)) best = &c;
+    if (!known_other(c.id) && (best_new == nullptr || better(c, *best_new))) best_new = &c;
     if (current_ && c.id == *current_) cur = &c;
     any_unknown = any_unknown || !c.motion_known;
   }
@@ -54,27 +89,25 @@ std::optional<std::uint32_t> LandingSelector::select(std::span<const LandingCand
     return std::nullopt;
   }
   if (cur == nullptr) {
-    // No landing drone yet, or it is gone: a single drone is the landing one whatever its motion
+    // No landing drone yet, or it is gone. A single drone is the landing one whatever its motion
     // (it may hover before descending); among several, wait until every motion is known.
-    challenger_slices_ = 0;
+    current_.reset();
     if (drones.size() > 1 && any_unknown) {
-      current_.reset();
+      challenger_slices_ = 0;
       return std::nullopt;
     }
-    current_ = best->id;
+    if (best_new != nullptr) {
+      challenger_slices_ = 0;
+      current_ = best_new->id;
+    } else if (challenge(best->id)) {
+      current_ = best->id;  // the known other drone, after winning switch_slices alone
+    }
+    if (current_) remember_others(drones);
     return current_;
   }
+  remember_others(drones);
   if (best != cur && classify(*best) > classify(*cur)) {
-    if (challenger_ == best->id) {
-      ++challenger_slices_;
-    } else {
-      challenger_ = best->id;
-      challenger_slices_ = 1;
-    }
-    if (challenger_slices_ >= params_.switch_slices) {
-      current_ = best->id;
-      challenger_slices_ = 0;
-    }
+    if (challenge(best->id)) current_ = best->id;
   } else {
     challenger_slices_ = 0;
   }

@@ -130,7 +130,8 @@ class Cct {
     std::uint64_t reported_seq = 0;  // newest scan seq reported in a measurement
     bool is_drone = false;
     bool radar_acquired = false;  // a drone by its radar target, not by its event cues
-    double range_rate = 0.0, lateral_speed = 0.0;
+    double range_rate = 0.0, lateral_speed = 0.0;        // [m/s]
+    double range_rate_se = 0.0, lateral_speed_se = 0.0;  // [m/s] their standard errors
     bool range_rate_known = false, motion_known = false;
     std::unique_ptr<Ring<CentreSample, 512>> centres = std::make_unique<Ring<CentreSample, 512>>();
     std::unique_ptr<Ring<RangeSample, 128>> ranges = std::make_unique<Ring<RangeSample, 128>>();
@@ -153,6 +154,8 @@ class Cct {
   void acquire_by_radar(std::int64_t slice_end_ns);
   const RadarTarget* landing_radar_target(std::int64_t now_ns);
   std::optional<DroneMeasurement> measure_radar_target(RadarScanE& scan);
+  /// Flags kTrackSwitched when `m` is of another track than the last measurement.
+  void note_identity(DroneMeasurement& m);
   void select_landing();
   void fill_outputs(std::span<const event_driver::Event> events, std::int64_t slice_end_ns,
                     RadarScanE* scan);
@@ -189,6 +192,7 @@ class Cct {
   std::int64_t last_scan_ns_ = 0;
   // The radar target the events last showed as the landing drone: radar-first acquisition keeps
   // to it (a ball or another drone moving like one does not take over), while it lives.
+  std::optional<std::uint32_t> last_track_id_;  // track id of the last measurement
   std::optional<std::uint32_t> landing_target_id_;
   // The drone's last box shown by its event cues and its range then: the size an event track
   // lined up with its radar target must have (scaled by the range) to be taken for it.

@@ -149,7 +149,7 @@ struct LandingParams {
   double motion_min_span_ms = 60.0;  ///< [ms] a track's motion is unknown with less history
   double hover_speed_max_mps = 0.2;  ///< [m/s] 3D speed at or below: hovering
   double descent_rate_min_mps = 0.15;  ///< [m/s] range decreasing faster: descending
-  int switch_slices = 50;        ///< [slices] a better candidate must win this long before a switch
+  int switch_slices = 300;       ///< [slices] a better candidate must win this long before a switch
   double nominal_range_m = 4.0;  ///< [m] range assumed for image speed while no radar range
 };
 

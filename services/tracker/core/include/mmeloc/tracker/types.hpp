@@ -109,6 +109,11 @@ inline constexpr std::uint32_t kRadarOnly = 128;  ///< event modality silent: me
 /// by the events' micro-motion and symmetry: with kRadarOnly no box showed it; without, the box is
 /// an event track lined up with that target.
 inline constexpr std::uint32_t kRadarAcquired = 256;
+/// This measurement's track is not the previous measurement's (IDL MEASUREMENT_TRACK_SWITCHED): the
+/// landing drone found again under a new track, handed between its radar target and its event
+/// track, or another drone chosen as the landing one. Estimators should not carry the previous
+/// track's motion over blindly.
+inline constexpr std::uint32_t kTrackSwitched = 512;
 }  // namespace flags
 
 /// Track ids of measurements made from a radar target alone carry this bit over the target's id,
@@ -236,6 +241,7 @@ struct Counters {
   std::uint64_t radar_only_measurements = 0;  ///< DroneMeasurements returned by feed_radar
   std::uint64_t radar_targets_created = 0;    ///< moving radar targets started
   std::uint64_t radar_acquired_measurements = 0;  ///< of all measurements, kRadarAcquired ones
+  std::uint64_t track_switches = 0;  ///< measurements flagged kTrackSwitched
 };
 
 }  // namespace mmeloc::tracker
