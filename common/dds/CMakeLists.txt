@@ -10,6 +10,6 @@ mmeloc_add_library(NAME dds
     src/node_config.cpp
     src/node_cli.cpp
   PUBLIC_LINK mmeloc::msgs mmeloc::stats mmeloc::config fastrtps fastcdr Threads::Threads
-  PRIVATE_LINK spdlog::spdlog CLI11::CLI11)
+  PRIVATE_LINK mmeloc::app spdlog::spdlog CLI11::CLI11)
 target_compile_definitions(mmeloc_dds PRIVATE
   MMELOC_SHIPPED_QOS_FILE="${MMELOC_SOURCE_CONFIG_DIR}/qos/mmeloc_qos.xml")

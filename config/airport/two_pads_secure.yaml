@@ -16,7 +16,7 @@ statistics: false             # true: Fast DDS statistics topics for eProsima Fa
 # [s] between service starts. Secured participants that authenticate with one another all at once
 # can, with Debian 12's Fast DDS 2.9.1, leave a pair whose handshake never completes (a data race
 # fixed upstream in 2.9.2, eProsima/Fast-DDS#3362): started 1 s apart they rarely do. A service
-# whose handshake with a peer stalls for 10 s restarts itself (exit 75, see restart below).
+# whose handshake with a peer stalls for 12 s restarts itself (exit 75, see restart below).
 start_interval_s: 1.0
 log_dir: log/two-pads         # native runs: one log file per service
 image: mmeloc:latest

@@ -130,7 +130,9 @@ int main(int argc, char** argv) {
     health.stop();
     std::printf("world-sim: published %llu ground-truth and %llu IMU samples (%s)\n",
                 static_cast<unsigned long long>(gt_seq), static_cast<unsigned long long>(imu_seq),
-                stopped ? "stopped by signal" : "scenario complete");
-    return shutdown.restart_requested() ? app::ExitCode::kRestart : app::ExitCode::kOk;
+                stopped ? "stopped" : "scenario complete");
+    // A restart only for a run cut short by it (`stopped`); a scenario that finished is done.
+    return stopped && shutdown.restart_requested() ? app::ExitCode::kRestart
+                                                   : app::ExitCode::kOk;
   });
 }

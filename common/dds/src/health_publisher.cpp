@@ -2,6 +2,8 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <mmeloc/app/main.hpp>
 #include <mmeloc/dds/health_publisher.hpp>
 #include <mmeloc/dds/profiles.hpp>
 #include <mmeloc/dds/topics.hpp>
@@ -28,7 +30,7 @@ std::string bounded(std::string text, std::size_t max) {
 HealthPublisher::HealthPublisher(Participant& participant, HealthConfig config,
                                  std::string_view partition)
     : config_(std::move(config)),
-      participant_(&participant),
+      participants_{&participant},
       writer_(participant.make_writer<msg::ServiceHealthPubSubType>(topics::kHealth,
                                                                     profiles::kHealth, partition)),
       start_ns_(stats::monotonic_ns()),
@@ -55,6 +57,11 @@ void HealthPublisher::add_output(std::string topic, std::function<FlowCounts()> 
   if (outputs_.size() < kMaxFlows) {
     outputs_.push_back({bounded(std::move(topic), kMaxTopicName), std::move(source), 0});
   }
+}
+
+void HealthPublisher::watch_handshakes_of(const Participant& other) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  participants_.push_back(&other);
 }
 
 void HealthPublisher::add_counter(std::string name, std::function<std::uint64_t()> source) {
@@ -149,7 +156,10 @@ void HealthPublisher::run() {
 }
 
 std::vector<StalledHandshake> HealthPublisher::check_handshakes() {
-  std::vector<StalledHandshake> stalls = participant_->stalled_handshakes(config_.handshake_timeout);
+  std::vector<StalledHandshake> stalls;
+  for (const Participant* p : participants_) {
+    for (auto& s : p->stalled_handshakes(config_.handshake_timeout)) stalls.push_back(std::move(s));
+  }
   std::string peers;
   for (const auto& s : stalls) {
     peers += (peers.empty() ? "" : ", ") + (s.peer == s.guid ? s.peer : s.peer + " (" + s.guid + ")");
@@ -164,22 +174,58 @@ std::vector<StalledHandshake> HealthPublisher::check_handshakes() {
                     stalls.size() == 1 ? "it" : "them");
       ++errors_;
     } else {
-      spdlog::info("{}/{}: the stalled security handshake is over (the peer left)",
+      spdlog::info("{}/{}: the stalled security handshake is over (completed late, or the peer left)",
                    config_.pad_id, config_.instance);
     }
     handshake_alarm_ = peers;
   }
   std::erase_if(stalls, [](const StalledHandshake& s) { return !stall_warrants_restart(s); });
+  // A monitor's stall costs the monitor its view, not the service its data: a warning.
+  handshake_alarm_level_ = stalls.empty() ? msg::HEALTH_WARN : msg::HEALTH_ERROR;
   if (stalls.empty() || handshake_stall_handled_) return {};
   handshake_stall_handled_ = true;
   return stalls;
 }
 
+namespace {
+// Asks mmeloc-launch (which reads every line a service writes) to restart the peers.
+void ask_for_peer_restarts(const std::vector<StalledHandshake>& stalls) {
+  for (const auto& s : stalls) {
+    if (s.peer == s.guid) continue;  // no name: not a service the launcher could restart
+    std::printf("%s%s\n", app::kRestartPeerLine, s.peer.c_str());
+  }
+  std::fflush(stdout);
+}
+}  // namespace
+
 std::function<void(const std::vector<StalledHandshake>&)> restart_on_stalled_handshake(
     ShutdownSignal& shutdown) {
   return [&shutdown](const std::vector<StalledHandshake>& stalls) {
-    spdlog::error("restarting: a new participant handshakes anew with {}", stalls.front().peer);
-    shutdown.request_restart();
+    // First this side: a fresh participant handshakes anew. A stall again after that says the
+    // stuck participant is likely the peer's (seen: one optimizer stalled with three trackers in
+    // turn while it authenticated everyone else), so the peer is asked for instead. Either way
+    // twice at most: beyond, it is not the race (a peer refused by access control gets no
+    // authentication result either) and restarting would only cost data.
+    const int start = app::start_number_from_environment();
+    if (start == 1) {
+      spdlog::error("restarting: a new participant handshakes anew with {}", stalls.front().peer);
+      shutdown.request_restart();
+    } else if (start == 2) {
+      spdlog::error("the handshake with {} stalled again after a restart: asking for the peer's "
+                    "restart", stalls.front().peer);
+      ask_for_peer_restarts(stalls);
+    } else {
+      spdlog::error("not restarting: the handshake with {} stalled again in start {} (check its "
+                    "certificates and permissions)", stalls.front().peer, start);
+    }
+  };
+}
+
+std::function<void(const std::vector<StalledHandshake>&)> restart_peers_on_stalled_handshake() {
+  return [](const std::vector<StalledHandshake>& stalls) {
+    spdlog::error("asking for the restart of {} (a restart here would split the work)",
+                  stalls.front().peer);
+    ask_for_peer_restarts(stalls);
   };
 }
 
@@ -223,7 +269,7 @@ void HealthPublisher::publish_report(std::int64_t now_ns) {
     report.level(level_);
     report.message(message_);
   } else {
-    report.level(msg::HEALTH_ERROR);
+    report.level(level_ == msg::HEALTH_STOPPING ? level_ : handshake_alarm_level_);
     report.message(bounded("security handshake stalled with " + handshake_alarm_, kMaxMessage));
   }
   report.errors_total(errors_);

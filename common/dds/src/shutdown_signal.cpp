@@ -119,6 +119,7 @@ void ShutdownSignal::request() {
 void ShutdownSignal::request_restart() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (requested_) return;  // a stop was asked for first: it stays a stop
     requested_ = true;
     restart_ = true;
   }

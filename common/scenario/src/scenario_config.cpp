@@ -77,7 +77,7 @@ DroneConfig parse_drone(const Reader& r) {
     }
   } else {
     try {
-      m.rotors = layout_rotors(m.layout, m.size_m, radius, blades, rps);
+      m.rotors = layout_rotors(m.layout, m.size_m, radius, blades, rps, m.coaxial_gap_m);
     } catch (const std::invalid_argument& e) {
       r.fail("rotor_radius_m", fmt::format("{} (body {:.3f} x {:.3f} m, rotor radius {:.3f} m)",
                                            e.what(), m.size_m.x(), m.size_m.y(), radius));

@@ -171,12 +171,15 @@ int main(int argc, char** argv) {
     msg::EventPacket packet;
     std::uint64_t seq = 0;
     bool stopped = false;
+    bool interrupted = false;  // stopped by a shutdown request before the source was done
     auto publish_slice = [&](std::int64_t begin_us, std::int64_t end_us,
                              std::span<const ed::Event> events) {
       if (stopped) return;
-      // The slice is complete at its end time: wait for it in sensor time.
-      if (const auto due = pacer.due(end_us * 1000); due && shutdown.wait_until(*due)) {
-        stopped = true;
+      // The slice is complete at its end time: wait for it in sensor time (without pacing, a
+      // shutdown is still seen at every slice).
+      const auto due = pacer.due(end_us * 1000);
+      if (due ? shutdown.wait_until(*due) : shutdown.requested()) {
+        stopped = interrupted = true;
         return;
       }
       const std::int64_t complete_ns = stats::monotonic_ns();
@@ -258,7 +261,9 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(seq),
                 static_cast<unsigned long long>(events_published.load()),
                 static_cast<unsigned long long>(counters.overflow_slices_total),
-                shutdown.requested() ? "stopped by signal" : "source complete");
-    return shutdown.restart_requested() ? app::ExitCode::kRestart : app::ExitCode::kOk;
+                interrupted ? "stopped" : "source complete");
+    // A restart only for a run cut short by it; a source that finished is done.
+    return interrupted && shutdown.restart_requested() ? app::ExitCode::kRestart
+                                                       : app::ExitCode::kOk;
   });
 }

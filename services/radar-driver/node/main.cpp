@@ -123,6 +123,7 @@ int main(int argc, char** argv) {
     app::Pacer pacer(pacing, source == rd::RadarSourceKind::kSim ? app::sim_epoch_from_environment()
                                                                   : std::nullopt);
     bool stopped = false;
+    bool interrupted = false;  // stopped by a shutdown request before the source was done
     const auto limit_ns = static_cast<std::int64_t>(std::llround(duration_s * 1e9));
     std::int64_t first_stamp_ns = -1;
     // Publishes one frame; `paced` frames wait for their own time (files and the simulator),
@@ -138,7 +139,7 @@ int main(int argc, char** argv) {
         const std::int64_t complete_ns =
             frame.stamp_ns + static_cast<std::int64_t>(std::llround(chirp.frame_period_s * 1e9));
         if (const auto due = pacer.due(complete_ns); due && shutdown.wait_until(*due)) {
-          stopped = true;
+          stopped = interrupted = true;
           return;
         }
       }
@@ -147,7 +148,7 @@ int main(int argc, char** argv) {
       scan.header().t_source_complete_ns(complete);
       scan.header().t_driver_out_ns(stats::monotonic_ns());
       if (!writer.publish(scan)) health.count_error();
-      if (shutdown.requested()) stopped = true;
+      if (shutdown.requested()) stopped = interrupted = true;
     };
 
     rd::RadarFrame frame;
@@ -193,6 +194,7 @@ int main(int argc, char** argv) {
           const std::size_t n = port.read(buffer, std::chrono::milliseconds(100));
           parser.feed({buffer.data(), n});
         }
+        interrupted = interrupted || shutdown.requested();  // a live port is never done
       }
       parser.finish();
     }
@@ -200,7 +202,9 @@ int main(int argc, char** argv) {
     std::printf("radar-driver: published %llu scans, %llu parse errors (%s)\n",
                 static_cast<unsigned long long>(seq),
                 static_cast<unsigned long long>(counters.parse_errors_total),
-                shutdown.requested() ? "stopped by signal" : "source complete");
-    return shutdown.restart_requested() ? app::ExitCode::kRestart : app::ExitCode::kOk;
+                interrupted ? "stopped" : "source complete");
+    // A restart only for a run cut short by it; a source that finished is done.
+    return interrupted && shutdown.restart_requested() ? app::ExitCode::kRestart
+                                                       : app::ExitCode::kOk;
   });
 }

@@ -152,8 +152,13 @@ class Recorder {
     // raw (serialised) samples, which a typed writer cannot share.
     mdds::Participant health_participant(airport_participant(options_.dds, "recorder-health"));
     mdds::HealthPublisher health(
-        health_participant, {.service = "recorder", .pad_id = health_pad, .instance = "recorder"},
+        health_participant,
+        {.service = "recorder",
+         .pad_id = health_pad,
+         .instance = "recorder",
+         .on_handshake_stalled = mdds::restart_peers_on_stalled_handshake()},
         mdds::pad_partition(health_pad));
+    health.watch_handshakes_of(participant);  // the recording participant's stalls matter most
     {
       std::lock_guard lock(health_mutex_);
       health_ = &health;

@@ -4,7 +4,8 @@
 # SIGTERM stops every service (each sees its SIGTERM) with status 0; a finished service is not
 # restarted; a configuration error (exit 2) is not retried; a service that ignores SIGTERM is
 # killed and the launch reports it; --duration ends the launch; a missing program is status 2;
-# under policy always a clean exit is rerun without counting as a failure.
+# under policy always a clean exit is rerun without counting as a failure; a service's request
+# restarts a peer.
 # Usage: launcher_supervision.sh MMELOC_LAUNCH TEST_SOURCE_DIR   (run from the repository root)
 set -uo pipefail
 launch=$1
@@ -122,5 +123,23 @@ awk -v a="$t1" -v b="$t2" -v c="$t3" 'BEGIN { exit !(b - a >= 0.35 && c - b >= 0
 "$launch" run "$tmp/stagger.yaml" --duration 1.0 --start-interval 0 > "$tmp/out9b" 2>&1 ||
   fail "stagger override: launch failed"
 grep -q 'starting 3 services$' "$tmp/out9b" || fail "--start-interval 0 did not override"
+
+# 10. A service asks for a peer's restart ("@mmeloc restart-peer T/stuck", as a service whose
+#     security handshake with the peer keeps stalling does): the peer is stopped and started again
+#     although it exits 0 and its policy is on-failure; twice at most per launch; each start sees
+#     its start number (MMELOC_START_NUMBER); a request naming no service of the launch is noted.
+describe peer on-failure 1 "    - {name: stuck, executable: bash, args: [\"-c\", \"trap 'exit 0' TERM; echo stuck-start \$MMELOC_START_NUMBER; sleep 1000 & wait\"]}
+    - {name: asker, executable: bash, args: [\"-c\", \"sleep 0.5; for k in 1 2 3; do echo '@mmeloc restart-peer T/stuck'; sleep 0.7; done; echo '@mmeloc restart-peer T/none'; exec sleep 1000\"]}"
+"$launch" run "$tmp/peer.yaml" --duration 4 --log-dir "$tmp/log10" > "$tmp/out10" 2>&1
+rc=$?
+[ "$rc" -eq 0 ] || { cat "$tmp/out10"; fail "peer restart: status $rc, expected 0"; }
+for k in 1 2 3; do
+  grep -q "^stuck-start $k$" "$tmp/log10/T_stuck.log" || { cat "$tmp/out10"; fail "peer restart: no start $k"; }
+done
+grep -q "^stuck-start 4$" "$tmp/log10/T_stuck.log" && fail "peer restart: more than two"
+grep -q "restarting at T/asker's request" "$tmp/out10" || fail "peer restart: not announced"
+grep -q "not restarted at T/asker's request" "$tmp/out10" || fail "peer restart: third not refused"
+grep -q "asks for a restart of T/none, which this launch does not run" "$tmp/out10" ||
+  fail "peer restart: unknown peer not noted"
 
 echo "launcher supervision: all cases passed"

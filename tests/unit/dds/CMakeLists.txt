@@ -7,6 +7,6 @@ mmeloc_add_unit_test(NAME mmeloc_dds_unit_tests
     test_node_config.cpp
     test_node_cli.cpp
     test_handshake_watch.cpp
-  LINK mmeloc::dds mmeloc::config CLI11::CLI11
+  LINK mmeloc::dds mmeloc::app mmeloc::config CLI11::CLI11
   LABEL unit
   TIMEOUT 30)

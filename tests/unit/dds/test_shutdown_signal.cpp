@@ -3,7 +3,13 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
+#include <mmeloc/app/main.hpp>
+#include <mmeloc/dds/health_publisher.hpp>
 #include <mmeloc/dds/shutdown_signal.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
 #include <thread>
 
 namespace mmeloc::dds {
@@ -60,6 +66,34 @@ TEST(ShutdownSignal, PlainRequestIsNotARestart) {
   shutdown.request();
   EXPECT_TRUE(shutdown.requested());
   EXPECT_FALSE(shutdown.restart_requested());
+  shutdown.request_restart();  // too late: a stop was asked for first
+  EXPECT_FALSE(shutdown.restart_requested());
+}
+
+TEST(ShutdownSignal, StalledHandshakeHandlerRestartsItselfThenAsksForThePeerThenOnlyReports) {
+  const std::vector<StalledHandshake> stall{{.peer = "A/tracker", .guid = "g", .age = 12s},
+                                            {.peer = "01.0f.aa", .guid = "01.0f.aa", .age = 12s}};
+  const auto run = [&](const char* start, std::string& out) {
+    setenv(app::kStartNumberVariable, start, 1);
+    ShutdownSignal shutdown;
+    ::testing::internal::CaptureStdout();
+    restart_on_stalled_handshake(shutdown)(stall);
+    // Only the requests for mmeloc-launch (the log shares stdout).
+    std::istringstream lines(::testing::internal::GetCapturedStdout());
+    out.clear();
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind(app::kRestartPeerLine, 0) == 0) out += line + "\n";
+    }
+    return shutdown.restart_requested();
+  };
+  std::string out;
+  EXPECT_TRUE(run("1", out)) << "first start: this side restarts";
+  EXPECT_EQ(out, "");
+  EXPECT_FALSE(run("2", out)) << "second start: the peer is asked for instead";
+  EXPECT_EQ(out, std::string(app::kRestartPeerLine) + "A/tracker\n") << "named peers only";
+  EXPECT_FALSE(run("3", out)) << "third start: only reported";
+  EXPECT_EQ(out, "");
+  unsetenv(app::kStartNumberVariable);
 }
 
 TEST(ShutdownSignal, WaitForTimesOutWithoutARequest) {

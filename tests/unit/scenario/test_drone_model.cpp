@@ -17,7 +17,9 @@ constexpr double kPi = std::numbers::pi;
 
 TEST(ScenarioDroneModel, GivenCatalogueWhenListedThenThePapersDronesAndAHexacopterArePresent) {
   const auto names = builtin_drone_names();
-  for (const char* n : {"dji_mini_3_pro", "dji_mavic_2", "dji_m30t", "hexacopter"}) {
+  for (const char* n : {"dji_mini_3_pro", "dji_mavic_2", "dji_m30t", "hexacopter",
+                        "holybro_x500_v2", "x500_plus", "h_quad_5in", "tarot_680_hex", "dji_s900",
+                        "dji_s1000_octo", "coaxial_x8"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
   }
   EXPECT_FALSE(builtin_drone("dji_phantom_9").has_value());
@@ -48,9 +50,11 @@ TEST(ScenarioDroneModel, GivenEveryModelWhenLaidOutThenRotorDiscsFitTheFootprint
     for (const Rotor& r : m.rotors) {
       EXPECT_LE(std::abs(r.p_in_D.x()) + r.radius_m, 0.5 * m.size_m.x() + 1e-12) << name;
       EXPECT_LE(std::abs(r.p_in_D.y()) + r.radius_m, 0.5 * m.size_m.y() + 1e-12) << name;
-      EXPECT_DOUBLE_EQ(r.p_in_D.z(), 0.5 * m.size_m.z()) << name;
-      EXPECT_GE(r.rev_per_s, 80.0) << name;
-      EXPECT_LE(r.rev_per_s, 150.0) << name;
+      EXPECT_LE(r.p_in_D.z(), 0.5 * m.size_m.z() + 1e-12) << name;
+      EXPECT_GE(r.p_in_D.z(), -0.5 * m.size_m.z() - 1e-12) << name;
+      // Hover speeds of docs/airframes.md: 50 rev/s (15 in props, 6 kg) to 216 (5 in, 0.65 kg).
+      EXPECT_GE(r.rev_per_s, 50.0) << name;
+      EXPECT_LE(r.rev_per_s, 220.0) << name;
       spin_sum += r.spin_sign();
     }
     EXPECT_EQ(spin_sum, 0.0) << name << ": yaw torques must cancel";
@@ -87,10 +91,91 @@ TEST(ScenarioDroneModel, GivenHexacopterWhenLaidOutThenNeighbouringDiscsDoNotOve
   EXPECT_NEAR(span, 0.6, 1e-12);
 }
 
+// Discs of neighbouring rotors in one plane never overlap (props would strike), for every model.
+TEST(ScenarioDroneModel, GivenEveryModelWhenLaidOutThenNoTwoDiscsInOnePlaneOverlapMuch) {
+  for (const auto& name : builtin_drone_names()) {
+    const DroneModel m = *builtin_drone(name);
+    for (std::size_t i = 0; i < m.rotors.size(); ++i) {
+      for (std::size_t j = i + 1; j < m.rotors.size(); ++j) {
+        const Rotor& a = m.rotors[i];
+        const Rotor& b = m.rotors[j];
+        if (std::abs(a.p_in_D.z() - b.p_in_D.z()) > 1e-9) continue;  // a coaxial pair
+        // The paper's stacked-arm DJI quads overlap front and rear discs in top view by design
+        // (drone_model.cpp); every other airframe keeps its discs apart.
+        const bool stacked = name == "dji_mini_3_pro" || name == "dji_mavic_2" ||
+                             name == "dji_m30t";
+        if (!stacked) {
+          EXPECT_GE((a.p_in_D - b.p_in_D).norm(), a.radius_m + b.radius_m - 1e-9)
+              << name << " rotors " << i << ", " << j;
+        }
+      }
+    }
+  }
+}
+
+TEST(ScenarioDroneModel, GivenQuadPlusWhenLaidOutThenRotorsOnTheAxes) {
+  // X500 '+': L = W = 0.754 m, r = 0.127 m: hubs 0.250 m out on each axis.
+  const DroneModel m = *builtin_drone("x500_plus");
+  ASSERT_EQ(m.rotors.size(), 4u);
+  EXPECT_LT((m.rotors[0].p_in_D.head<2>() - Eigen::Vector2d(0.0, -0.250)).norm(), 1e-12);
+  EXPECT_LT((m.rotors[1].p_in_D.head<2>() - Eigen::Vector2d(0.0, 0.250)).norm(), 1e-12);
+  EXPECT_LT((m.rotors[2].p_in_D.head<2>() - Eigen::Vector2d(0.250, 0.0)).norm(), 1e-12);
+  EXPECT_LT((m.rotors[3].p_in_D.head<2>() - Eigen::Vector2d(-0.250, 0.0)).norm(), 1e-12);
+  EXPECT_EQ(m.rotors[0].spin, SpinDirection::kCounterClockwise);  // right
+  EXPECT_EQ(m.rotors[2].spin, SpinDirection::kClockwise);         // front
+}
+
+TEST(ScenarioDroneModel, GivenQuadHWhenLaidOutThenQuadXHubsWithEverySpinReversed) {
+  const DroneModel h = *builtin_drone("h_quad_5in");
+  const auto x = layout_rotors(RotorLayout::kQuadX, h.size_m, 0.065, 2, 216.0);
+  ASSERT_EQ(h.rotors.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_LT((h.rotors[i].p_in_D - x[i].p_in_D).norm(), 1e-12);
+    EXPECT_NE(h.rotors[i].spin, x[i].spin);
+  }
+  // 0.223 m motor-to-motor diagonal (Manta 5 SE).
+  EXPECT_NEAR((h.rotors[0].p_in_D - h.rotors[1].p_in_D).head<2>().norm(), 0.223, 0.001);
+}
+
+TEST(ScenarioDroneModel, GivenOctoXWhenLaidOutThenEightRotorsOnTheWheelbaseCircle) {
+  // S1000+: 1.045 m wheelbase, arms at 22.5 + 45k deg, alternating spins.
+  const DroneModel m = *builtin_drone("dji_s1000_octo");
+  ASSERT_EQ(m.rotors.size(), 8u);
+  for (std::size_t k = 0; k < 8; ++k) {
+    const Eigen::Vector2d p = m.rotors[k].p_in_D.head<2>();
+    EXPECT_NEAR(2.0 * p.norm(), 1.045, 0.001) << k;
+    EXPECT_NEAR(std::atan2(p.y(), p.x()), std::remainder(kPi / 8.0 + k * kPi / 4.0, 2.0 * kPi),
+                1e-9)
+        << k;
+    EXPECT_NE(m.rotors[k].spin, m.rotors[(k + 1) % 8].spin);
+  }
+}
+
+TEST(ScenarioDroneModel, GivenCoaxialX8WhenLaidOutThenFourArmsWithCounterRotatingPairs) {
+  const DroneModel m = *builtin_drone("coaxial_x8");
+  ASSERT_EQ(m.rotors.size(), 8u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const Rotor& up = m.rotors[k];
+    const Rotor& low = m.rotors[k + 4];
+    EXPECT_LT((up.p_in_D.head<2>() - low.p_in_D.head<2>()).norm(), 1e-12) << "one arm";
+    EXPECT_NEAR(up.p_in_D.z() - low.p_in_D.z(), 0.10, 1e-12);
+    EXPECT_DOUBLE_EQ(up.p_in_D.z(), 0.5 * m.size_m.z());
+    EXPECT_NE(up.spin, low.spin) << "a coaxial pair turns both ways";
+  }
+  // 0.65 m motor-to-motor diagonal.
+  EXPECT_NEAR((m.rotors[0].p_in_D - m.rotors[1].p_in_D).head<2>().norm(), 0.65, 0.001);
+  EXPECT_THROW(layout_rotors(RotorLayout::kCoaxialX8, m.size_m, 0.165, 2, 50.0, 0.0),
+               std::invalid_argument);
+}
+
 TEST(ScenarioDroneModel, GivenTooLargeRotorsWhenLaidOutThenItThrows) {
   EXPECT_THROW(layout_rotors(RotorLayout::kQuadX, {0.2, 0.2, 0.05}, 0.11, 2, 100.0),
                std::invalid_argument);
   EXPECT_THROW(layout_rotors(RotorLayout::kHexX, {0.2, 0.2, 0.05}, 0.11, 2, 100.0),
+               std::invalid_argument);
+  EXPECT_THROW(layout_rotors(RotorLayout::kOctoX, {0.2, 0.2, 0.05}, 0.11, 2, 100.0),
+               std::invalid_argument);
+  EXPECT_THROW(layout_rotors(RotorLayout::kQuadPlus, {0.2, 0.2, 0.05}, 0.11, 2, 100.0),
                std::invalid_argument);
 }
 

@@ -5,6 +5,7 @@
 // newly found track at once but to a drone tracked beside it only after switch_slices.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <vector>
 
 #include "mmeloc/tracker/landing_selector.hpp"
@@ -102,6 +103,28 @@ TEST(LandingSelector, GivenRatesWithinTwoStandardErrorsOfTheThresholdsThenNoClas
   lateral.range_rate_se_mps = 0.1;
   lateral.speed_se_mps = 0.1;  // 0.6 - 0.2 = 0.4 > 0.2
   EXPECT_EQ(s.classify(lateral), MotionClass::kMoving);
+}
+
+TEST(LandingSelector, GivenARateWithoutAFiniteErrorThenNoClassFromIt) {
+  const LandingSelector s(LandingParams{});
+  LandingCandidate two_samples = cand(1, -0.8, 0.8);
+  two_samples.range_rate_se_mps = std::numeric_limits<double>::infinity();
+  two_samples.speed_se_mps = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(s.classify(two_samples), MotionClass::kHovering);
+}
+
+TEST(LandingSelector, GivenASwitchWhenTheNewLandingTrackEndsThenTheDemotedDroneIsNotTakenAtOnce) {
+  LandingParams p;
+  p.switch_slices = 10;
+  LandingSelector s(p);
+  EXPECT_EQ(s.select(std::vector<LandingCandidate>{cand(1, 0, 0, 0.05), cand(2, 0, 0, 0.3)}), 1u);
+  const std::vector<LandingCandidate> later = {cand(1, 0, 0, 0.05), cand(2, -0.5, 0.5, 0.3)};
+  for (int i = 1; i < 10; ++i) EXPECT_EQ(s.select(later), 1u) << i;
+  EXPECT_EQ(s.select(later), 2u);  // drone 2 descends: the landing one now, drone 1 beside it
+  // Drone 2's track ends at once: drone 1 was tracked beside it, so it must win 10 slices first.
+  const std::vector<LandingCandidate> alone = {cand(1, 0, 0, 0.05)};
+  for (int i = 1; i < 10; ++i) EXPECT_EQ(s.select(alone), std::nullopt) << i;
+  EXPECT_EQ(s.select(alone), 1u);
 }
 
 TEST(LandingSelector, GivenTheLandingDroneLostWhenOnlyADroneTrackedBesideItRemainsThenItWaits) {

@@ -1,5 +1,7 @@
 #include "mmeloc/launcher/supervisor.hpp"
 
+#include "mmeloc/app/main.hpp"
+
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -8,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <string_view>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -56,6 +59,10 @@ struct Child {
   std::optional<Clock::time_point> restart_at;
   bool done = false;    // finished for good (clean exit, given up, or stopped)
   bool killed = false;  // needed SIGKILL when stopping
+  // A peer's request: stopped to be started again whatever its exit status.
+  bool restart_requested = false;
+  int peer_restarts = 0;
+  std::optional<Clock::time_point> kill_at;  // SIGKILL then, if a requested stop hangs
 };
 
 class Supervisor {
@@ -158,6 +165,7 @@ class Supervisor {
     argv.push_back(nullptr);
     std::map<std::string, std::string> env = options_.env;
     for (const auto& [k, v] : c.spec.env) env[k] = v;
+    env[app::kStartNumberVariable] = std::to_string(c.starts + 1);
 
     const pid_t pid = fork();
     if (pid < 0) throw std::system_error(errno, std::generic_category(), "fork");
@@ -192,6 +200,33 @@ class Supervisor {
   void emit_line(Child& c, const std::string& line) {
     std::printf("[%s] %s\n", c.spec.label().c_str(), line.c_str());
     if (c.log) *c.log << line << '\n';
+    const std::string_view prefix = app::kRestartPeerLine;
+    if (line.compare(0, prefix.size(), prefix) == 0) restart_peer(c, line.substr(prefix.size()));
+  }
+
+  // A service whose security handshake with `label` keeps stalling, although it restarted itself,
+  // asks for that peer to be restarted: the stuck participant may be the peer's.
+  void restart_peer(Child& from, const std::string& label) {
+    if (stopping_) return;
+    constexpr int kMaxPeerRestarts = 2;  // per service and launch: beyond, it is not the race
+    for (auto& p : children_) {
+      if (p.spec.label() != label) continue;
+      if (p.pid <= 0 || p.restart_requested) return;
+      if (p.peer_restarts >= kMaxPeerRestarts) {
+        note(p, "not restarted at " + from.spec.label() + "'s request: already restarted " +
+                    std::to_string(kMaxPeerRestarts) + " times so");
+        return;
+      }
+      ++p.peer_restarts;
+      p.restart_requested = true;
+      kill(-p.pid, SIGTERM);
+      p.kill_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(p.spec.restart.stop_timeout_s));
+      note(p, "restarting at " + from.spec.label() +
+                  "'s request: their security handshake keeps stalling");
+      return;
+    }
+    note(from, "asks for a restart of " + label + ", which this launch does not run");
   }
 
   // Reads what the child wrote; closes the pipe at end of file.
@@ -230,6 +265,14 @@ class Supervisor {
       return;
     }
     const RestartSettings& r = c.spec.restart;
+    if (c.restart_requested) {
+      c.restart_requested = false;
+      c.kill_at.reset();
+      c.restart_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(r.backoff_initial_s));
+      note(c, "starting again, as a peer asked");
+      return;
+    }
     if (clean && r.policy != RestartPolicy::kAlways) {
       c.done = true;  // finished its work
       return;
@@ -322,6 +365,7 @@ class Supervisor {
       auto consider = [&](Clock::time_point t) { next = next ? std::min(*next, t) : t; };
       for (const auto& c : children_) {
         if (c.restart_at) consider(*c.restart_at);
+        if (c.kill_at) consider(*c.kill_at);
       }
       if (duration_end_ && !stopping_) consider(*duration_end_);
       if (stopping_ && kill_at_) consider(*kill_at_);
@@ -362,6 +406,11 @@ class Supervisor {
         kill_at_.reset();
       }
       for (auto& c : children_) {
+        if (c.kill_at && now >= *c.kill_at && c.pid > 0) {
+          note(c, "did not stop in time for its restart: SIGKILL");
+          kill(-c.pid, SIGKILL);
+          c.kill_at.reset();
+        }
         if (c.restart_at && !stopping_ && now >= *c.restart_at) start(c);
       }
     }

@@ -21,14 +21,13 @@ void LandingSelector::reset() {
 
 MotionClass LandingSelector::classify(const LandingCandidate& c) const {
   if (!c.motion_known) return MotionClass::kUnknown;
-  const auto or_zero = [](double v) { return std::isfinite(v) ? v : 0.0; };
-  if (std::isfinite(c.range_rate_mps) &&
-      c.range_rate_mps + kSignificance * or_zero(c.range_rate_se_mps) <
-          -params_.descent_rate_min_mps) {
+  // A rate with no finite error (a fit through two samples) proves nothing: no class from it.
+  if (std::isfinite(c.range_rate_mps) && std::isfinite(c.range_rate_se_mps) &&
+      c.range_rate_mps + kSignificance * c.range_rate_se_mps < -params_.descent_rate_min_mps) {
     return MotionClass::kDescending;
   }
-  if (std::isfinite(c.speed_mps) &&
-      c.speed_mps - kSignificance * or_zero(c.speed_se_mps) > params_.hover_speed_max_mps) {
+  if (std::isfinite(c.speed_mps) && std::isfinite(c.speed_se_mps) &&
+      c.speed_mps - kSignificance * c.speed_se_mps > params_.hover_speed_max_mps) {
     return MotionClass::kMoving;
   }
   return MotionClass::kHovering;
@@ -105,12 +104,12 @@ std::optional<std::uint32_t> LandingSelector::select(std::span<const LandingCand
     if (current_) remember_others(drones);
     return current_;
   }
-  remember_others(drones);
   if (best != cur && classify(*best) > classify(*cur)) {
     if (challenge(best->id)) current_ = best->id;
   } else {
     challenger_slices_ = 0;
   }
+  remember_others(drones);  // beside the landing drone as chosen now
   return current_;
 }
 

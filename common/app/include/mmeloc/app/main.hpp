@@ -17,6 +17,17 @@ enum class ExitCode : int {
   kRestart = 75,
 };
 
+/// Environment variable with the how-many-th start of this service a process is (1, 2, ...);
+/// mmeloc-launch sets it for every start. A service may decline to ask for yet another restart.
+inline constexpr const char* kStartNumberVariable = "MMELOC_START_NUMBER";
+
+/// The start number from the environment: 1 when unset or not a positive integer.
+int start_number_from_environment();
+
+/// A line a service writes to its output, followed by a service's label ("A/optimizer"), to ask
+/// mmeloc-launch to restart that service (its security handshakes keep stalling with this one).
+inline constexpr const char* kRestartPeerLine = "@mmeloc restart-peer ";
+
 /// Runs `body`, mapping exceptions to exit codes: config::ConfigError and CLI errors to
 /// kConfigError, any other std::exception to kRuntimeError, each printed as one line naming the
 /// program. `body` returns its own exit code.

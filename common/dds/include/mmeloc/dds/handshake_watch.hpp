@@ -18,8 +18,10 @@ namespace mmeloc::dds {
 /// [s] A secured peer still not authenticated this long after its discovery has a stalled
 /// handshake. A handshake is three messages and a few ECDSA and DH operations, from 7 ms when no
 /// message is lost; under two busy loops on two cores, 531 handshakes of the secure airport test took
-/// median 0.36 s, p99 2.0 s, at most 2.2 s (lost messages are resent after 1 s). Five times that.
-inline constexpr std::chrono::seconds kHandshakeTimeout{10};
+/// median 0.36 s, p99 2.0 s, at most 2.2 s (lost messages are resent after 1 s). The bound is
+/// longer than the participant lease of config/qos/mmeloc_qos.xml (10 s), so that a peer that
+/// died mid-handshake is removed before it could be called stalled: 12 s.
+inline constexpr std::chrono::seconds kHandshakeTimeout{12};
 
 /// A secured peer discovered `age` ago whose handshake has not completed.
 struct StalledHandshake {

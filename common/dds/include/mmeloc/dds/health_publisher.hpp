@@ -42,16 +42,20 @@ struct HealthConfig {
   /// [ns] how long a secured peer may stay discovered and not authenticated (handshake_watch.hpp)
   std::chrono::nanoseconds handshake_timeout = kHandshakeTimeout;
   /// Called once, on the health thread, with the stalls that warrant a restart
-  /// (stall_warrants_restart) when the first is seen. Reports are HEALTH_ERROR, naming the peers,
-  /// for as long as any handshake is stalled (a monitor's too), whatever the service's own status.
+  /// (stall_warrants_restart) when the first is seen. Reports name the peers for as long as any
+  /// handshake is stalled, whatever the service's own status: HEALTH_ERROR, or HEALTH_WARN when
+  /// only monitors are stalled.
   /// restart_on_stalled_handshake() is what a service passes; empty: report only.
   std::function<void(const std::vector<StalledHandshake>&)> on_handshake_stalled;
 };
 
-/// The handler of a service: logs the stalled peers and requests a restart (a new participant
-/// handshakes anew with every peer).
+/// The handler of a service: in its first start it requests its own restart (a new participant
+/// handshakes anew with every peer); in its second it asks mmeloc-launch to restart the peers
+/// instead (app::kRestartPeerLine); later it only logs.
 std::function<void(const std::vector<StalledHandshake>&)> restart_on_stalled_handshake(
     ShutdownSignal& shutdown);
+/// The handler of a service that must not restart (the recorder): asks for the peers' restart.
+std::function<void(const std::vector<StalledHandshake>&)> restart_peers_on_stalled_handshake();
 
 /// Cumulative traffic of one topic as its source reports it.
 struct FlowCounts {
@@ -86,6 +90,9 @@ class HealthPublisher {
       return FlowCounts{c.published, c.failed};
     });
   }
+  /// Also watches `other`'s security handshakes (a service with a second participant); `other`
+  /// must outlive this publisher.
+  void watch_handshakes_of(const Participant& other);
   /// A service-specific counter, reported by name.
   void add_counter(std::string name, std::function<std::uint64_t()> source);
   /// Samples waiting in the service's own queue.
@@ -127,8 +134,9 @@ class HealthPublisher {
   std::vector<StalledHandshake> check_handshakes();
 
   HealthConfig config_;
-  const Participant* participant_;
+  std::vector<const Participant*> participants_;  // whose handshakes are watched
   std::string handshake_alarm_;  // the peers of the current stall, empty when none
+  msg::HealthLevel handshake_alarm_level_ = msg::HEALTH_ERROR;
   bool handshake_stall_handled_ = false;
   Writer<msg::ServiceHealth> writer_;
   const std::int64_t start_ns_;

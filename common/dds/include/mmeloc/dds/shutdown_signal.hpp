@@ -41,6 +41,7 @@ class ShutdownSignal {
   void request();
   /// Requests shutdown and asks to be started again: the program ends with ExitCode::kRestart,
   /// which the launcher's and compose's on-failure policies restart (a stalled DDS handshake).
+  /// Does nothing once shutdown was requested (a signal's stop stays a stop).
   void request_restart();
   bool restart_requested() const;
   /// The signal that requested shutdown, 0 if none (request() or not requested).

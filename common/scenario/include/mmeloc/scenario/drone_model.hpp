@@ -1,6 +1,6 @@
 #pragma once
 // Multirotor geometry and sensor-facing properties: the built-in catalogue (the paper's three DJI
-// drones and a generic hexacopter) and the blade-phase model the radar's micro-Doppler and the
+// drones, a generic hexacopter and the airframes of docs/airframes.md) and the blade-phase model the radar's micro-Doppler and the
 // event camera's propeller flicker are drawn from.
 
 #include <Eigen/Core>
@@ -23,6 +23,17 @@ enum class RotorLayout {
   /// Six rotors on a circle at azimuths 30 + 60k deg, radius as large as the footprint allows;
   /// spins alternate CCW, CW, ... around the circle.
   kHexX,
+  /// Four rotors on the body axes at L/2 - r (front, rear) and W/2 - r (left, right); ArduPilot's
+  /// quad '+': right and left CCW, front and rear CW.
+  kQuadPlus,
+  /// kQuadX's hubs with every spin reversed (ArduPilot's H frame: the arms' yaw torque helps).
+  kQuadH,
+  /// Eight rotors on a circle at azimuths 22.5 + 45k deg, radius as large as the footprint allows;
+  /// spins alternate CCW, CW, ... around the circle.
+  kOctoX,
+  /// kQuadX's four arms with two rotors each (octo-quad): the upper disc as in kQuadX, the lower
+  /// one coaxial_gap_m below it turning the other way.
+  kCoaxialX8,
   /// Rotor positions given explicitly in the scenario file.
   kCustom,
 };
@@ -44,12 +55,14 @@ struct Rotor {
 };
 
 /// One drone type. The body is modelled as a box of `size_m` (with unfolded propellers) centred
-/// on the origin of D; the rotor discs lie in the plane z_D = +height/2.
+/// on the origin of D; the rotor discs lie in the plane z_D = +height/2 (a coaxial layout's lower
+/// discs below it).
 struct DroneModel {
   std::string name;
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  ///< [m] length (x_D) x width (y_D) x height
   double mass_kg = 1.0;                              ///< [kg]
   RotorLayout layout = RotorLayout::kQuadX;
+  double coaxial_gap_m = 0.0;  ///< [m] kCoaxialX8: lower discs this far below the upper ones
   std::vector<Rotor> rotors;
   double rcs_m2 = 0.01;      ///< [m^2] radar cross-section at 77 GHz, seen from below
   double reflectance = 0.3;  ///< [0..1] diffuse visual reflectance of the body
@@ -69,11 +82,12 @@ std::vector<std::string> builtin_drone_names();
 /// model's nominal speed; `realise_drone` applies the per-seed variation.
 std::optional<DroneModel> builtin_drone(std::string_view name);
 
-/// Rotor hubs for a catalogue layout (kQuadX or kHexX) in a body of `size_m` with discs of
-/// `radius_m`; every rotor gets `blade_count` and `rev_per_s`. Throws std::invalid_argument when
-/// the discs do not fit in the footprint.
+/// Rotor hubs for a catalogue layout (any but kCustom) in a body of `size_m` with discs of
+/// `radius_m`; every rotor gets `blade_count` and `rev_per_s`; discs lie in the plane
+/// z_D = +height/2, kCoaxialX8's lower ones `coaxial_gap_m` below. Throws std::invalid_argument
+/// when the discs do not fit in the footprint (or a coaxial pair leaves the body's height).
 std::vector<Rotor> layout_rotors(RotorLayout layout, const Eigen::Vector3d& size_m, double radius_m,
-                                 int blade_count, double rev_per_s);
+                                 int blade_count, double rev_per_s, double coaxial_gap_m = 0.0);
 
 /// Per-seed variation of a nominal model: each rotor's speed is scaled by (1 + spread u), u
 /// uniform in [-1, 1], and its phase offset is drawn uniformly in [0, 2 pi) unless
