@@ -470,6 +470,26 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
            "the camera side never detects the drone (no measurement reaches GAJO); a low radar "
            "precision means the radar points associated with the box are not the drone's, and "
            "the range GAJO trusts is wrong.\n\n";
+      // Why baselines beat mmE-Loc on the large airframes (found when they were added).
+      bool large = false;
+      for (const char* name : {"drone_s900", "drone_s1000_octo", "drone_x500_plus",
+                               "drone_tarot_680_hex", "drone_coaxial_x8", "drone_x500"}) {
+        large = large || rows.find(std::string("`") + name + "`") != std::string::npos;
+      }
+      if (large) {
+        s += "On the 0.6-1.35 m airframes of the catalogue (`drone_x500` ... `drone_s1000_octo`) "
+             "CCT finds the drone (events recall 79-98 %, the box centre within a few px) but "
+             "its range is off: the radar association gates are sized to a 0.4 m drone "
+             "(`alignment.range_gate_m` 0.4 m, `perp_base_m` 0.2 m in "
+             "`config/tracker/tracker.yaml`) while the large box's angular cone takes in "
+             "background points too (radar precision down to 63 % on `drone_s900`), and the "
+             "radar's points lie on the airframe's near side, up to half its height from the "
+             "body origin. `radar-only` (mDrone: every "
+             "moving point, clustered) and `gajo-no-cct` (the centroid of every moving point) "
+             "use the whole airframe's moving points and beat mmE-Loc there. The fix is gates "
+             "from the box's metric extent (box angle x range) and an offset from the radar's "
+             "points to the body origin; both are open.\n\n";
+      }
     }
   }
 
