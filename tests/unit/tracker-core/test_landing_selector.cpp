@@ -60,15 +60,22 @@ TEST(LandingSelector, GivenSeveralDronesWithUnknownMotionWhenChosenThenNoneUntil
   EXPECT_EQ(s.select(std::vector<LandingCandidate>{cand(1, -0.4, 0.4), cand(2, 0.0, 0.0)}), 1u);
 }
 
-TEST(LandingSelector, GivenAHoveringChoiceWhenAnotherStartsDescendingThenSwitchAfterSwitchSlices) {
-  LandingParams p;
-  p.switch_slices = 10;
-  LandingSelector s(p);
+namespace {
+// Two hovering drones, then drone 2 descends: it takes over after switch_slices (10).
+void switch_to_the_descending_drone(LandingSelector& s) {
   // Both hovering: the one nearer the optical axis.
   EXPECT_EQ(s.select(std::vector<LandingCandidate>{cand(1, 0, 0, 0.05), cand(2, 0, 0, 0.3)}), 1u);
   const std::vector<LandingCandidate> later = {cand(1, 0, 0, 0.05), cand(2, -0.5, 0.5, 0.3)};
   for (int i = 1; i < 10; ++i) EXPECT_EQ(s.select(later), 1u) << i;
   EXPECT_EQ(s.select(later), 2u);
+}
+}  // namespace
+
+TEST(LandingSelector, GivenAHoveringChoiceWhenAnotherStartsDescendingThenSwitchAfterSwitchSlices) {
+  LandingParams p;
+  p.switch_slices = 10;
+  LandingSelector s(p);
+  switch_to_the_descending_drone(s);
   // Once chosen, a hovering drone never takes over from a descending one.
   for (int i = 0; i < 50; ++i) {
     EXPECT_EQ(s.select(std::vector<LandingCandidate>{cand(1, 0, 0, 0.0), cand(2, -0.5, 0.5, 0.3)}),
@@ -117,10 +124,7 @@ TEST(LandingSelector, GivenASwitchWhenTheNewLandingTrackEndsThenTheDemotedDroneI
   LandingParams p;
   p.switch_slices = 10;
   LandingSelector s(p);
-  EXPECT_EQ(s.select(std::vector<LandingCandidate>{cand(1, 0, 0, 0.05), cand(2, 0, 0, 0.3)}), 1u);
-  const std::vector<LandingCandidate> later = {cand(1, 0, 0, 0.05), cand(2, -0.5, 0.5, 0.3)};
-  for (int i = 1; i < 10; ++i) EXPECT_EQ(s.select(later), 1u) << i;
-  EXPECT_EQ(s.select(later), 2u);  // drone 2 descends: the landing one now, drone 1 beside it
+  switch_to_the_descending_drone(s);  // drone 2 the landing one now, drone 1 beside it
   // Drone 2's track ends at once: drone 1 was tracked beside it, so it must win 10 slices first.
   const std::vector<LandingCandidate> alone = {cand(1, 0, 0, 0.05)};
   for (int i = 1; i < 10; ++i) EXPECT_EQ(s.select(alone), std::nullopt) << i;
