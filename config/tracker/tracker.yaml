@@ -29,6 +29,12 @@ grid:
   # width on a Mini 3 Pro at any range): clusters this close (fraction of the smaller one's larger
   # side) are one object. 0 = plain connectivity.
   merge_gap_ratio: 0.5    # [1]
+  # A multirotor's rotor pairs, each a rotor disc thick, lie on arms that put neighbouring hubs
+  # 1-2.5 disc diameters apart (a heavier, floppier arm buys nothing): two parallel, congruent
+  # elongated clusters whose centres are at most this many band thicknesses apart are one
+  # airframe, whatever its size and range. Two drones side by side are far more (1 m at 3 m is
+  # ~15 thicknesses of a Mini 3 Pro's pair).
+  rotor_band_max_spacing: 3.0   # [band thicknesses]
 
 kalman:
   iou_threshold: 0.1      # [1] minimum IoU of prediction and proposal (1 kHz slices overlap a lot)
@@ -47,6 +53,10 @@ kalman:
   # prediction's by more than this factor, and coasts instead. A descending drone's box grows by
   # well under 1 % per slice.
   max_area_ratio: 2.0     # [1]
+  # A proposal lying mostly (more than half its area) inside a confirmed track's predicted box is
+  # part of the track's object, a rotor disc that fell off its airframe's cluster: the track takes
+  # it with its own proposal, if the union passes max_area_ratio.
+  absorb_inside_fraction: 0.5   # [1]
 
 radar:
   min_range_m: 0.3        # [m] nearer points are antenna leakage / the pad itself
@@ -100,7 +110,11 @@ alignment:
   perp_base_m: 0.2        # [m]
   perp_per_m: 0.05        # [m/m]
   angle_margin_deg: 5.0   # [deg] beyond the box's angular half-extent
-  range_gate_m: 0.4       # [m] depth extent of one object's points (drone ~0.4 m wide)
+  # Depth gate of a box's points beyond the nearest: this plus the box's metric half-extent
+  # (range x tan of its angular half-extent), within which an airframe's points lie at any aspect.
+  # This part: the Hann main lobe of a point's range (+-2 bins of 4.2 cm) at either end, and the
+  # body and gear below the rotor plane (up to ~0.15 m).
+  range_gate_m: 0.25      # [m]
   min_points: 1           # [points] an object cluster needs at least this many
   # The cloud is sparse: a drone missing from a few consecutive scans is still radar-supported.
   # Counted in scans (40 = 200 ms at 200 Hz, the radar timeout): while no scan arrives nothing is

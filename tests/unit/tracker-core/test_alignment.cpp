@@ -3,6 +3,7 @@
 // wins over multipath ghosts behind it, and boxes and points without partners are left alone.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <mmeloc/geometry/calibration.hpp>
 #include <vector>
 
@@ -135,4 +136,103 @@ TEST(Alignment, GivenAPointBehindTheCameraWhenAlignedThenIgnored) {
   std::vector<int> owner;
   a.align(boxes, scan, out, owner);
   EXPECT_FALSE(out[0].supported());
+}
+
+// GIVEN an airframe's box at 3 m WHEN aligned THEN its depth gate is range_gate_m plus the box's
+//       metric half-extent: 480 x 520 px (half-diagonal 353.8 px, tan 0.2404: 0.72 m at 3 m)
+//       keeps a far-side point 0.9 m behind the nearest, a 60 x 60 px box (0.086 m) does not
+TEST(Alignment, GivenALargeAndASmallBoxWhenAlignedThenTheDepthGateScalesWithTheBoxsMetricExtent) {
+  AlignmentParams p;
+  p.range_gate_m = 0.25;
+  const ConsistencyAlignment a(p, pad_camera());
+  EXPECT_NEAR(a.depth_gate(std::atan(353.8 / 1471.9), 3.0), 0.25 + 3.0 * 353.8 / 1471.9, 1e-9);
+  std::vector<BoxAlignment> out;
+  std::vector<int> owner;
+  const Box large[] = {Box::from_centre(640, 360, 480, 520)};
+  const RadarScanE far_side = scan_of({on_ray(640, 360, 3.0), on_ray(660, 370, 3.9)});
+  a.align(large, far_side, out, owner);
+  EXPECT_EQ(out[0].points, (std::vector<std::uint32_t>{0, 1}));
+  const Box small[] = {Box::from_centre(640, 360, 60, 60)};
+  const RadarScanE near_pair =
+      scan_of({on_ray(640, 360, 3.0), on_ray(645, 362, 3.3), on_ray(642, 361, 3.9)});
+  a.align(small, near_pair, out, owner);
+  EXPECT_EQ(out[0].points, (std::vector<std::uint32_t>{0, 1}));  // 0.336 m gate: 3.9 m is not
+}
+
+// GIVEN a large drone's box at 3.2 m whose drone is missing from this scan, and the ceiling at
+//       4.95 m on the box's ray (inside its cone, the only point there)
+// WHEN aligned without a prior THEN the ceiling is taken for the drone (the nearest cluster);
+// WHEN aligned with the prior of the drone seen 5 ms ago at 3.2 m (slack 5 m/s x 5 ms)
+// THEN nothing is aligned: 4.95 m is 1.75 m from the prediction, the gate half of 0.25 + 0.77,
+//      + 0.025
+TEST(Alignment, GivenARangePriorWhenTheDroneIsMissingThenTheCeilingInItsConeIsNotTaken) {
+  AlignmentParams p;
+  p.range_gate_m = 0.25;
+  const ConsistencyAlignment a(p, pad_camera());
+  const Box boxes[] = {Box::from_centre(640, 360, 480, 520)};
+  const RadarScanE ceiling_only = scan_of({Eigen::Vector3d(0.06, 0.0, 4.95)});
+  std::vector<BoxAlignment> out;
+  std::vector<int> owner;
+  a.align(boxes, ceiling_only, out, owner);
+  EXPECT_TRUE(out[0].supported());
+  mmeloc::tracker::RangePrior prior;
+  prior.valid = true;
+  prior.distance_m = 3.2;
+  prior.slack_m = 5.0 * 0.005;
+  const mmeloc::tracker::RangePrior priors[] = {prior};
+  a.align(boxes, ceiling_only, out, owner, priors);
+  EXPECT_FALSE(out[0].supported());
+  EXPECT_EQ(owner[0], -1);
+  // With the drone back (two points about 3.2 m) the prior keeps them and not the ceiling.
+  const RadarScanE both =
+      scan_of({Eigen::Vector3d(0.06, 0.0, 4.95), on_ray(650, 350, 3.15), on_ray(700, 380, 3.3)});
+  a.align(boxes, both, out, owner, priors);
+  EXPECT_EQ(out[0].points, (std::vector<std::uint32_t>{1, 2}));
+  EXPECT_EQ(owner, (std::vector<int>{-1, 0, 0}));
+}
+
+// GIVEN a prior that admits nothing for one box WHEN a point lies in both boxes' gates THEN the
+//       other box, whose prior it fits, gets it (a prior excludes a point before the boxes compete)
+TEST(Alignment, GivenAPointInconsistentWithOneBoxsPriorWhenAlignedThenTheOtherBoxGetsIt) {
+  AlignmentParams p;
+  p.range_gate_m = 0.25;
+  const ConsistencyAlignment a(p, pad_camera());
+  const Box boxes[] = {Box::from_centre(600, 360, 200, 200), Box::from_centre(700, 360, 200, 200)};
+  const RadarScanE scan = scan_of({on_ray(640, 360, 2.0)});  // relatively nearer box 0
+  mmeloc::tracker::RangePrior far, here;
+  far.valid = here.valid = true;
+  far.distance_m = 4.0;
+  here.distance_m = 2.0;
+  const mmeloc::tracker::RangePrior priors[] = {far, here};
+  std::vector<BoxAlignment> out;
+  std::vector<int> owner;
+  a.align(boxes, scan, out, owner, priors);
+  EXPECT_FALSE(out[0].supported());
+  EXPECT_TRUE(out[1].supported());
+  EXPECT_EQ(owner[0], 1);
+}
+
+// GIVEN the same large drone 3.75 m away flying within a depth gate (1.15 m) of the ceiling mesh,
+//       whose point lies 1.0 m behind it on the box's ray
+// WHEN aligned without a prior THEN the mesh joins the drone's points; WHEN aligned with the
+// prior of its centroid at 3.8 m THEN only the drone's: its points lie within half the depth gate
+//      of their centroid, 0.5 x (0.25 + 3.8 x 0.2404) + 0.025 = 0.61 m, the mesh 0.95 m off
+TEST(Alignment, GivenARangePriorWhenTheDroneFliesNearTheCeilingThenTheMeshBehindItIsNotJoined) {
+  AlignmentParams p;
+  p.range_gate_m = 0.25;
+  const ConsistencyAlignment a(p, pad_camera());
+  const Box boxes[] = {Box::from_centre(640, 360, 480, 520)};
+  const RadarScanE scan = scan_of({on_ray(650, 350, 3.75), on_ray(640, 360, 4.75)});
+  std::vector<BoxAlignment> out;
+  std::vector<int> owner;
+  a.align(boxes, scan, out, owner);
+  EXPECT_EQ(out[0].points, (std::vector<std::uint32_t>{0, 1}));
+  mmeloc::tracker::RangePrior prior;
+  prior.valid = true;
+  prior.distance_m = 3.8;
+  prior.slack_m = 0.025;
+  const mmeloc::tracker::RangePrior priors[] = {prior};
+  a.align(boxes, scan, out, owner, priors);
+  EXPECT_EQ(out[0].points, (std::vector<std::uint32_t>{0}));
+  EXPECT_EQ(owner, (std::vector<int>{0, -1}));
 }

@@ -154,3 +154,42 @@ TEST(BoxTracker, GivenAConfirmedTrackWhenAMergedProposalFourTimesItsAreaComesThe
   EXPECT_EQ(tracker.tracks()[0].proposal, 0);
   EXPECT_EQ(tracker.tracks()[0].state, TrackState::kConfirmed);
 }
+
+// GIVEN a confirmed 300 x 300 px track of a '+' airframe WHEN its four rotor discs come as four
+//       90 x 90 px proposals (the quiet body between them) and a ball far off as a fifth
+// THEN the track takes all four discs (each wholly inside its predicted box; their bounding box
+//      is the 300 x 300 airframe again) and only the ball starts a track; a lone disc inside the
+//      box (1/11 of its area: the size gate) is not the airframe: the track coasts, the disc is
+//      born
+TEST(BoxTracker, GivenAnAirframeSplitIntoItsRotorDiscsWhenTrackedThenOneWholeAirframeTrack) {
+  BoxTracker tracker(KalmanParams{});
+  for (int k = 1; k <= 5; ++k) {
+    const Proposal p = proposal(500, 400, 300, 300);
+    tracker.update(k * kMs, std::span(&p, 1));
+  }
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  ASSERT_EQ(tracker.tracks()[0].state, TrackState::kConfirmed);
+  const std::uint32_t id = tracker.tracks()[0].id;
+  const Proposal parts[5] = {proposal(500, 295, 90, 90), proposal(395, 400, 90, 90),
+                             proposal(605, 400, 90, 90), proposal(500, 505, 90, 90),
+                             proposal(900, 400, 40, 40)};
+  tracker.update(6 * kMs, parts);
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  EXPECT_EQ(tracker.tracks()[0].id, id);
+  EXPECT_EQ(tracker.tracks()[0].state, TrackState::kConfirmed);
+  EXPECT_GE(tracker.tracks()[0].proposal, 0);
+  EXPECT_LE(tracker.tracks()[0].proposal, 3);
+  const Box b = tracker.tracks()[0].box();
+  EXPECT_NEAR(b.cx(), 500.0, 1.0);  // the discs' bounding box: x 350..650, y 250..550
+  EXPECT_NEAR(b.cy(), 400.0, 1.0);
+  EXPECT_NEAR(b.w, 300.0, 1.0);
+  EXPECT_NEAR(b.h, 300.0, 1.0);
+  EXPECT_EQ(tracker.tracks()[1].proposal, 4);  // the ball
+
+  const Proposal lone = proposal(500, 295, 90, 90);
+  tracker.update(7 * kMs, std::span(&lone, 1));
+  EXPECT_EQ(tracker.tracks()[0].id, id);
+  EXPECT_EQ(tracker.tracks()[0].state, TrackState::kCoasting);
+  EXPECT_EQ(tracker.tracks()[0].proposal, -1);
+  EXPECT_EQ(tracker.tracks().back().proposal, 0);
+}

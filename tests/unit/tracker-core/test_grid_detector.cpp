@@ -11,8 +11,9 @@ using mmeloc::tracker::GridParams;
 using mmeloc::tracker::Proposal;
 
 namespace {
-GridParams params(double merge_gap_ratio = 0.0) {
+GridParams params(double merge_gap_ratio = 0.0, double rotor_band_max_spacing = 0.0) {
   GridParams p;
+  p.rotor_band_max_spacing = rotor_band_max_spacing;
   p.c_w_px = 16;
   p.c_h_px = 16;
   p.c_thres_events = 5;
@@ -102,4 +103,50 @@ TEST(GridDetector, GivenObjectsFartherThanTheMergeGapWhenDetectedThenKeptApart) 
   fill(g, 0, 39, 100, 139, 10);
   fill(g, 100, 139, 100, 139, 10);  // gap 60 > 20
   EXPECT_EQ(g.detect(100).size(), 2u);
+}
+
+// GIVEN a multirotor's front and rear rotor pairs seen from below: two 64 x 32 px bands (each a
+//       disc diameter thick) whose centres are 78 px apart, 2.44 thicknesses; the gap between
+//       them (46 px) is beyond merge_gap_ratio 0.5 x 64 = 32 px
+// WHEN detected with rotor_band_max_spacing 3 THEN one proposal spanning both; at 4 thicknesses
+//      apart, or for two round blobs at the same spacing (no rotor pair is round), two
+TEST(GridDetector, GivenTwoParallelRotorBandsWhenDetectedThenOneAirframeWhatevertheGapRatio) {
+  GridDetector bands(params(0.5, 3.0), 320, 320);
+  fill(bands, 0, 63, 100, 131, 10);
+  fill(bands, 0, 63, 178, 209, 10);
+  const auto& m = bands.detect(100);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].box, (Box{-0.5, 99.5, 64.0, 110.0}));
+  EXPECT_EQ(m[0].events, 2u * 64u * 32u);
+
+  GridDetector without(params(0.5, 0.0), 320, 320);
+  fill(without, 0, 63, 100, 131, 10);
+  fill(without, 0, 63, 178, 209, 10);
+  EXPECT_EQ(without.detect(100).size(), 2u);
+
+  GridDetector far(params(0.5, 3.0), 320, 320);
+  fill(far, 0, 63, 100, 131, 10);
+  fill(far, 0, 63, 228, 259, 10);  // centres 128 px = 4 thicknesses apart
+  EXPECT_EQ(far.detect(100).size(), 2u);
+
+  GridDetector round(params(0.5, 3.0), 320, 320);
+  fill(round, 0, 31, 100, 131, 10);
+  fill(round, 0, 31, 178, 209, 10);  // 32 x 32 blobs: gap 46 > 16, not elongated
+  EXPECT_EQ(round.detect(100).size(), 2u);
+}
+
+// GIVEN the same airframe yawed a quarter turn: two 32 x 64 px vertical bands side by side
+// WHEN detected THEN one proposal; bands of unlike length (64 and 128 px: not congruent), two
+TEST(GridDetector, GivenVerticalRotorBandsWhenDetectedThenJoinedOnlyWhenCongruent) {
+  GridDetector g(params(0.5, 3.0), 320, 320);
+  fill(g, 100, 131, 0, 63, 10);
+  fill(g, 178, 209, 0, 63, 10);
+  const auto& m = g.detect(100);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].box, (Box{99.5, -0.5, 110.0, 64.0}));
+
+  GridDetector unlike(params(0.5, 3.0), 320, 320);
+  fill(unlike, 100, 131, 0, 63, 10);
+  fill(unlike, 178, 209, 0, 127, 10);
+  EXPECT_EQ(unlike.detect(100).size(), 2u);
 }

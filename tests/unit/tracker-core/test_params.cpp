@@ -55,6 +55,7 @@ TEST(TrackerParams, GivenTheShippedFileWhenLoadedThenTheDocumentedValues) {
   EXPECT_EQ(p.grid.c_dt_us, 5000);
   EXPECT_EQ(p.grid.link_radius_cells, 1);
   EXPECT_DOUBLE_EQ(p.grid.merge_gap_ratio, 0.5);
+  EXPECT_DOUBLE_EQ(p.grid.rotor_band_max_spacing, 3.0);
   EXPECT_DOUBLE_EQ(p.kalman.iou_threshold, 0.1);
   EXPECT_EQ(p.kalman.confirm_hits, 3);
   EXPECT_EQ(p.kalman.max_misses, 50);
@@ -85,6 +86,8 @@ TEST(TrackerParams, GivenTheShippedFileWhenParsedThenItEqualsTheStructDefaults) 
   EXPECT_EQ(file.kalman.max_misses, defaults.kalman.max_misses);
   EXPECT_DOUBLE_EQ(file.kalman.accel_psd_px2_s3, defaults.kalman.accel_psd_px2_s3);
   EXPECT_DOUBLE_EQ(file.kalman.max_area_ratio, defaults.kalman.max_area_ratio);
+  EXPECT_DOUBLE_EQ(file.kalman.absorb_inside_fraction, defaults.kalman.absorb_inside_fraction);
+  EXPECT_DOUBLE_EQ(file.alignment.range_gate_m, defaults.alignment.range_gate_m);
   EXPECT_DOUBLE_EQ(file.alignment.angle_margin_deg, defaults.alignment.angle_margin_deg);
   EXPECT_EQ(file.micro_motion.min_box_events, defaults.micro_motion.min_box_events);
   EXPECT_DOUBLE_EQ(file.structure.mirror_sigma, defaults.structure.mirror_sigma);

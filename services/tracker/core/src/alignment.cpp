@@ -27,8 +27,14 @@ double ConsistencyAlignment::angular_half_extent(const Box& box, const Eigen::Ve
   return widest;
 }
 
+double ConsistencyAlignment::depth_gate(double half_angle_rad, double along) const {
+  return params_.range_gate_m +
+         along * std::tan(std::min(half_angle_rad, 0.5 * std::numbers::pi - 0.1));
+}
+
 void ConsistencyAlignment::align(std::span<const Box> boxes, const RadarScanE& scan,
-                                 std::vector<BoxAlignment>& out, std::vector<int>& owner) const {
+                                 std::vector<BoxAlignment>& out, std::vector<int>& owner,
+                                 std::span<const RangePrior> priors) const {
   out.resize(boxes.size());
   for (auto& a : out) {
     a.points.clear();
@@ -40,13 +46,17 @@ void ConsistencyAlignment::align(std::span<const Box> boxes, const RadarScanE& s
   // Each point's relatively nearest box (d_perp / gate), if any box's gates admit it.
   std::vector<Eigen::Vector3d>& rays = rays_;
   std::vector<double>& max_angle = max_angle_;
+  std::vector<double>& half_angle = half_angle_;
   rays.resize(boxes.size());
   max_angle.resize(boxes.size());
+  half_angle.resize(boxes.size());
   const double margin = params_.angle_margin_deg * std::numbers::pi / 180.0;
   for (std::size_t b = 0; b < boxes.size(); ++b) {
     rays[b] = ray_through(boxes[b]);
-    max_angle[b] = angular_half_extent(boxes[b], rays[b]) + margin;
+    half_angle[b] = angular_half_extent(boxes[b], rays[b]);
+    max_angle[b] = half_angle[b] + margin;
   }
+  const bool have_priors = priors.size() == boxes.size();
   candidates_.resize(boxes.size());
   for (auto& c : candidates_) c.clear();
   for (std::size_t i = 0; i < scan.points.size(); ++i) {
@@ -69,6 +79,12 @@ void ConsistencyAlignment::align(std::span<const Box> boxes, const RadarScanE& s
       if (ratio > 1.0) continue;
       const double angle = std::atan2(perp, along);
       if (angle > max_angle[b]) continue;
+      // The prior is the object's centroid: its points lie within half its depth extent of it.
+      if (have_priors && priors[b].valid &&
+          std::abs(P.norm() - priors[b].distance_m) >
+              0.5 * depth_gate(half_angle[b], priors[b].distance_m) + priors[b].slack_m) {
+        continue;
+      }
       if (ratio < best) {
         best = ratio;
         best_box = static_cast<int>(b);
@@ -89,7 +105,8 @@ void ConsistencyAlignment::align(std::span<const Box> boxes, const RadarScanE& s
     // The nearest candidate along the ray whose range gate holds enough points.
     for (std::size_t s = 0; s < cand.size(); ++s) {
       std::size_t end = s;
-      while (end < cand.size() && cand[end].along - cand[s].along <= params_.range_gate_m) ++end;
+      const double gate = depth_gate(half_angle[b], cand[s].along);
+      while (end < cand.size() && cand[end].along - cand[s].along <= gate) ++end;
       if (end - s < static_cast<std::size_t>(std::max(1, params_.min_points))) continue;
       double ratio_sum = 0.0;
       for (std::size_t k = s; k < end; ++k) {

@@ -91,9 +91,36 @@ void BoxTracker::update(std::int64_t t_ns, std::span<const Proposal> proposals) 
     proposal_taken_[pr.proposal] = 1;
   }
 
-  for (KfTrack& t : tracks_) {
+  // Absorption: parts of a track's object that the detector left as proposals of their own.
+  measured_.assign(tracks_.size(), Box{});
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    KfTrack& t = tracks_[i];
+    if (t.proposal >= 0) measured_[i] = proposals[static_cast<std::size_t>(t.proposal)].box;
+    if (t.state == TrackState::kTentative || params_.absorb_inside_fraction <= 0.0) continue;
+    const Box predicted = t.box();
+    Box merged = measured_[i];
+    bool have = t.proposal >= 0;
+    absorbed_.clear();
+    for (std::size_t j = 0; j < proposals.size(); ++j) {
+      if (proposal_taken_[j]) continue;
+      const Box& b = proposals[j].box;
+      if (intersection_area(predicted, b) < params_.absorb_inside_fraction * b.area()) continue;
+      merged = have ? bounding_box(merged, b) : b;
+      have = true;
+      absorbed_.push_back(static_cast<std::uint32_t>(j));
+    }
+    if (absorbed_.empty()) continue;
+    const double a = merged.area(), ap = predicted.area();
+    if (a > params_.max_area_ratio * ap || a * params_.max_area_ratio < ap) continue;
+    for (std::uint32_t j : absorbed_) proposal_taken_[j] = 1;
+    if (t.proposal < 0) t.proposal = static_cast<int>(absorbed_.front());
+    measured_[i] = merged;
+  }
+
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    KfTrack& t = tracks_[i];
     if (t.proposal >= 0) {
-      correct(t, proposals[static_cast<std::size_t>(t.proposal)].box);
+      correct(t, measured_[i]);
       ++t.hits;
       t.misses = 0;
       if (t.state == TrackState::kTentative &&

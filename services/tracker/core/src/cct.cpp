@@ -52,7 +52,8 @@ bool fit_slope(const Ring& r, std::int64_t t_min, std::int64_t min_span_ns, Get 
     // (infinite with two samples, which fit any line exactly).
     const double s_tt = den / dn, s_ty = sty - st * sy / dn, s_yy = syy - sy * sy / dn;
     const double rss = std::max(0.0, s_yy - slope * s_ty);
-    *slope_se = n > 2 ? std::sqrt(rss / (dn - 2.0) / s_tt) : std::numeric_limits<double>::infinity();
+    *slope_se =
+        n > 2 ? std::sqrt(rss / (dn - 2.0) / s_tt) : std::numeric_limits<double>::infinity();
   }
   return true;
 }
@@ -262,7 +263,24 @@ void Cct::align_radar(RadarScanE* scan) {
     boxes_.push_back(tracks[k].box());
     box_track_.push_back(static_cast<int>(k));
   }
-  alignment_.align(boxes_, *scan, alignments_, point_owner_);
+  // A box's object is where its last aligned scan put it, moved on at its range rate: while the
+  // support holds (a sparse cloud misses the drone for a few scans) nothing else along the box's
+  // cone may stand in for it. Slack: the fastest a landing multirotor closes or opens the range
+  // (where the Doppler aliases) over the time since.
+  range_priors_.assign(boxes_.size(), RangePrior{});
+  for (std::size_t b = 0; b < boxes_.size(); ++b) {
+    const Evidence& ev = evidence_[static_cast<std::size_t>(box_track_[b])];
+    if (!ev.has_obs || ev.scans_missed > params_.alignment.support_hold_scans) continue;
+    const double dt = 1e-9 * static_cast<double>(scan->stamp_ns - ev.obs.stamp_ns);
+    if (!(dt >= 0.0)) continue;
+    const double v_max = params_.radar_targets.max_speed_mps;
+    const double rate = ev.range_rate_known ? std::clamp(ev.range_rate, -v_max, v_max) : 0.0;
+    RangePrior& p = range_priors_[b];
+    p.valid = true;
+    p.distance_m = ev.obs.centroid_E.norm() + rate * dt;
+    p.slack_m = v_max * dt;
+  }
+  alignment_.align(boxes_, *scan, alignments_, point_owner_, range_priors_);
   for (std::size_t b = 0; b < boxes_.size(); ++b) {
     Evidence& ev = evidence_[static_cast<std::size_t>(box_track_[b])];
     const BoxAlignment& a = alignments_[b];
@@ -377,13 +395,15 @@ void Cct::acquire_by_radar(std::int64_t slice_end_ns) {
   for (Evidence& ev : evidence_) ev.radar_acquired = false;  // judged anew every slice
   // Only while no track shows the drone's own event cues (those always win), and has not for
   // cue_hold_ms: short losses are the event tracker's to bridge.
-  if (std::any_of(evidence_.begin(), evidence_.end(), [](const Evidence& e) { return e.is_drone; })) {
+  if (std::any_of(evidence_.begin(), evidence_.end(),
+                  [](const Evidence& e) { return e.is_drone; })) {
     have_cue_drone_ = true;
     last_cue_drone_ns_ = slice_end_ns;
     return;
   }
   if (!params_.radar_targets.confirm_event_tracks) return;
-  if (have_cue_drone_ && slice_end_ns - last_cue_drone_ns_ <= ms_to_ns(params_.radar_targets.cue_hold_ms)) {
+  if (have_cue_drone_ &&
+      slice_end_ns - last_cue_drone_ns_ <= ms_to_ns(params_.radar_targets.cue_hold_ms)) {
     return;
   }
   const RadarTarget* target = landing_radar_target(slice_end_ns);
@@ -719,7 +739,8 @@ std::optional<DroneMeasurement> Cct::feed_radar(std::int64_t stamp_ns,
   if (!events_silent || !landing_.valid) {
     // No slice measured the drone lately: the radar target alone, if one behaves like it (not
     // while the events showed the drone within cue_hold_ms: their gaps are bridged by GAJO).
-    if (have_measurement_ && stamp_ns - last_measurement_ns_ <= event_timeout_ns) return std::nullopt;
+    if (have_measurement_ && stamp_ns - last_measurement_ns_ <= event_timeout_ns)
+      return std::nullopt;
     if (have_cue_drone_ &&
         stamp_ns - last_cue_drone_ns_ <= ms_to_ns(params_.radar_targets.cue_hold_ms)) {
       return std::nullopt;

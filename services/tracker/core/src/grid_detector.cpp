@@ -1,6 +1,7 @@
 #include "mmeloc/tracker/grid_detector.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -148,13 +149,45 @@ const std::vector<Proposal>& GridDetector::detect(std::int64_t now_us) {
     p.cells = x.cells;
     proposals_.push_back(p);
   }
-  if (params_.merge_gap_ratio > 0.0) merge_close_proposals();
+  if (params_.merge_gap_ratio > 0.0 || params_.rotor_band_max_spacing > 0.0) {
+    merge_close_proposals();
+  }
   return proposals_;
 }
 
+namespace {
+
+// A multirotor's rotor pairs seen from below: two elongated clusters side by side, parallel (long
+// along the same image axis), congruent (the pairs of a symmetric airframe are alike: lengths
+// within 1.5x, overlapping along their length by half the shorter) and, across their long axis,
+// centres at most max_spacing mean thicknesses apart (a rotor pair is a disc diameter thick, and
+// multirotor arms put neighbouring hubs 1-2.5 diameters apart). Two discs side by side are at
+// least 1.5x as long as thick even when they overlap by half a radius; a single disc, a ball or
+// a whole drone's cluster is not elongated. In units of the bands themselves: any size, any range.
+bool rotor_band_pair(const Box& a, const Box& b, double max_spacing) {
+  if (max_spacing <= 0.0) return false;
+  constexpr double kMinAspect = 1.5;
+  constexpr double kMaxLengthRatio = 1.5;
+  for (const bool horizontal : {true, false}) {
+    const double la = horizontal ? a.w : a.h, ta = horizontal ? a.h : a.w;
+    const double lb = horizontal ? b.w : b.h, tb = horizontal ? b.h : b.w;
+    if (la < kMinAspect * ta || lb < kMinAspect * tb) continue;
+    if (std::max(la, lb) > kMaxLengthRatio * std::min(la, lb)) continue;
+    const double a0 = horizontal ? a.x : a.y, b0 = horizontal ? b.x : b.y;
+    const double overlap = std::min(a0 + la, b0 + lb) - std::max(a0, b0);
+    if (overlap < 0.5 * std::min(la, lb)) continue;
+    const double spacing = horizontal ? std::abs(a.cy() - b.cy()) : std::abs(a.cx() - b.cx());
+    if (spacing <= max_spacing * 0.5 * (ta + tb)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 // One object can fall apart into several clusters (a drone's left and right rotor pairs with its
 // quiet body between them). Clusters closer than merge_gap_ratio times the smaller one's larger
-// side are joined; the ratio is scale-free, so it holds at every range.
+// side are joined; the ratio is scale-free, so it holds at every range. Rotor pairs farther apart
+// than that (long arms, a large body) are joined by their layout (rotor_band_pair).
 void GridDetector::merge_close_proposals() {
   bool merged_any = true;
   while (merged_any && proposals_.size() > 1) {
@@ -167,7 +200,10 @@ void GridDetector::merge_close_proposals() {
         const double gap_y = std::max(0.0, std::max(a.y, b.y) - std::min(a.y + a.h, b.y + b.h));
         const double gap = std::max(gap_x, gap_y);
         const double scale = std::min(std::max(a.w, a.h), std::max(b.w, b.h));
-        if (gap > params_.merge_gap_ratio * scale) continue;
+        if (gap > params_.merge_gap_ratio * scale &&
+            !rotor_band_pair(a, b, params_.rotor_band_max_spacing)) {
+          continue;
+        }
         const double x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
         const double x1 = std::max(a.x + a.w, b.x + b.w), y1 = std::max(a.y + a.h, b.y + b.h);
         Proposal& keep = proposals_[i];

@@ -18,6 +18,8 @@ Params parse_params(const config::Reader& r) {
   p.grid.c_dt_us = g.required<std::int64_t>("c_dt_us", {100, 1'000'000}, "us");
   p.grid.link_radius_cells = g.required<int>("link_radius_cells", {1, 8}, "cells");
   p.grid.merge_gap_ratio = g.required<double>("merge_gap_ratio", {0.0, 5.0});
+  p.grid.rotor_band_max_spacing =
+      g.required<double>("rotor_band_max_spacing", {0.0, 10.0}, "band thicknesses");
 
   const auto k = r.section("kalman");
   p.kalman.iou_threshold = k.required<double>("iou_threshold", {0.0, 1.0});
@@ -31,6 +33,7 @@ Params parse_params(const config::Reader& r) {
   p.kalman.sigma_init_velocity_px_s =
       k.required<double>("sigma_init_velocity_px_s", {1e-3, 1e6}, "px/s");
   p.kalman.max_area_ratio = k.required<double>("max_area_ratio", {1.0, 1e6});
+  p.kalman.absorb_inside_fraction = k.required<double>("absorb_inside_fraction", {0.0, 1.0});
 
   const auto rd = r.section("radar");
   p.radar.min_range_m = rd.required<double>("min_range_m", {0.0, 100.0}, "m");
@@ -54,7 +57,8 @@ Params parse_params(const config::Reader& r) {
   if (p.radar_targets.max_speed_mps <= p.radar_targets.min_speed_mps) {
     rt.fail("max_speed_mps", "must be greater than min_speed_mps");
   }
-  p.radar_targets.accel_sigma_mps2 = rt.required<double>("accel_sigma_mps2", {1e-3, 1000.0}, "m/s^2");
+  p.radar_targets.accel_sigma_mps2 =
+      rt.required<double>("accel_sigma_mps2", {1e-3, 1000.0}, "m/s^2");
   p.radar_targets.sigma_position_m = rt.required<double>("sigma_position_m", {1e-3, 10.0}, "m");
   p.radar_targets.confirm_age_s = rt.required<double>("confirm_age_s", {0.01, 60.0}, "s");
   p.radar_targets.confirm_seen_ratio = rt.required<double>("confirm_seen_ratio", {0.0, 1.0});
@@ -99,8 +103,7 @@ Params parse_params(const config::Reader& r) {
   p.classifier.micro_motion_min = c.required<double>("micro_motion_min", {0.0, 1.0});
   p.classifier.symmetry_min = c.required<double>("symmetry_min", {0.0, 1.0});
   p.classifier.release_ratio = c.required<double>("release_ratio", {0.0, 1.0});
-  p.classifier.symmetry_release_ratio =
-      c.required<double>("symmetry_release_ratio", {0.0, 1.0});
+  p.classifier.symmetry_release_ratio = c.required<double>("symmetry_release_ratio", {0.0, 1.0});
   p.classifier.require_radar = c.required<bool>("require_radar");
 
   const auto l = r.section("landing");
@@ -122,7 +125,8 @@ Params parse_params(const config::Reader& r) {
   p.input.clock_reset_ms = in.required<double>("clock_reset_ms", {1.0, 1e7}, "ms");
   p.input.event_timeout_ms = in.required<double>("event_timeout_ms", {0.1, 60'000.0}, "ms");
   p.input.radar_only_gate_m = in.required<double>("radar_only_gate_m", {0.01, 100.0}, "m");
-  p.input.radar_hold_ms = in.optional<double>("radar_hold_ms", p.input.radar_hold_ms, {0.0, 10'000.0});
+  p.input.radar_hold_ms =
+      in.optional<double>("radar_hold_ms", p.input.radar_hold_ms, {0.0, 10'000.0});
   if (p.input.clock_reset_ms * 1000.0 <= static_cast<double>(p.input.reorder_tolerance_us)) {
     in.fail("clock_reset_ms", "must be longer than reorder_tolerance_us");
   }

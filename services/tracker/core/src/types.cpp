@@ -4,13 +4,23 @@
 
 namespace mmeloc::tracker {
 
-double iou(const Box& a, const Box& b) {
+double intersection_area(const Box& a, const Box& b) {
   const double ix = std::min(a.x + a.w, b.x + b.w) - std::max(a.x, b.x);
   const double iy = std::min(a.y + a.h, b.y + b.h) - std::max(a.y, b.y);
-  if (ix <= 0.0 || iy <= 0.0) return 0.0;
-  const double inter = ix * iy;
+  return ix > 0.0 && iy > 0.0 ? ix * iy : 0.0;
+}
+
+double iou(const Box& a, const Box& b) {
+  const double inter = intersection_area(a, b);
+  if (inter <= 0.0) return 0.0;
   const double uni = a.area() + b.area() - inter;
   return uni > 0.0 ? inter / uni : 0.0;
+}
+
+Box bounding_box(const Box& a, const Box& b) {
+  const double x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+  const double x1 = std::max(a.x + a.w, b.x + b.w), y1 = std::max(a.y + a.h, b.y + b.h);
+  return {x0, y0, x1 - x0, y1 - y0};
 }
 
 std::string_view to_string(TrackState s) {

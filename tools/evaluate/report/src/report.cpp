@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace mmeloc::evaluate {
@@ -233,8 +234,8 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
     s += "| method | ours: p50 [ms] | p99 | max | mean | updates/s | cores | paper: mean [ms] |\n";
     s += "|---|---|---|---|---|---|---|---|\n";
     const std::vector<std::pair<std::string, std::optional<double>>> p{
-        {"mmeloc", 5.12},     {"mmeloc-fixed", {}}, {"batch-graph", {}},
-        {"ekf", {}},          {"cct-only", {}},     {"gajo-no-cct", {}},
+        {"mmeloc", 5.12},      {"mmeloc-fixed", {}},  {"batch-graph", {}},
+        {"ekf", {}},           {"cct-only", {}},      {"gajo-no-cct", {}},
         {"radar-only", 10.19}, {"event-mono", 15.12}, {"event-stereo", 15.52}};
     for (const auto& [method, pv] : p) {
       const MethodResult* m = r->find(method);
@@ -341,6 +342,44 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
   s += "\nPaper: indoors recall above 86 % (radar) and 89 % (events), precision above 86 % and "
        "82 %; outdoors recall above 80 % and precision above 90 % for both.\n\n";
 
+  // Per airframe: the indoor default trajectory flown by each airframe of the catalogue.
+  {
+    std::vector<const RunResult*> frames;
+    for (const auto& r : runs) {
+      if (r.airframe.model.empty()) continue;
+      if (r.scenario == "indoor_default" || r.scenario.rfind("drone_", 0) == 0)
+        frames.push_back(&r);
+    }
+    std::sort(frames.begin(), frames.end(), [](const RunResult* a, const RunResult* b) {
+      return a->airframe.size_m.head<2>().maxCoeff() < b->airframe.size_m.head<2>().maxCoeff();
+    });
+    if (!frames.empty()) {
+      s += "## Per airframe (the indoor default trajectory)\n\n";
+      s += "| airframe | scenario | L x W x H [m] | rotors | rev/s | mmE-Loc [m] | EKF [m] | "
+           "radar-only [m] | CCT events recall / precision | CCT radar recall / precision | "
+           "box centre median [px] | tracked slices |\n"
+           "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      for (const RunResult* r : frames) {
+        const Airframe& a = r->airframe;
+        s += fmt::format(
+            "| {} | `{}` | {:.2f} x {:.2f} x {:.2f} | {} | {:.0f} | {} | {} | {} | {} | {} | {} | "
+            "{} |\n",
+            a.model, r->scenario, a.size_m.x(), a.size_m.y(), a.size_m.z(), a.rotors, a.rev_per_s,
+            metres(r->find("mmeloc")), metres(r->find("ekf")), metres(r->find("radar-only")),
+            r->cct.available ? fmt::format("{:.1f} % / {:.1f} %", 100 * r->cct.event_recall,
+                                           100 * r->cct.event_precision)
+                             : "—",
+            r->cct.available ? fmt::format("{:.1f} % / {:.1f} %", 100 * r->cct.radar_recall,
+                                           100 * r->cct.radar_precision)
+                             : "—",
+            r->cct.available ? fmt::format("{:.2f}", r->cct.box_error_median_px) : "—",
+            r->cct.available ? fmt::format("{:.1f} %", 100 * r->cct.tracked_fraction) : "—");
+      }
+      s += "\nSizes with the propellers out (`common/scenario` drone catalogue, "
+           "`docs/airframes.md`); the goal is at most 0.05 m on every airframe.\n\n";
+    }
+  }
+
   // Fig. 25: GAJO.
   s += "## Fig. 25: performance of GAJO (indoor default)\n\n";
   if (const RunResult* r = find_run(runs, "indoor_default")) {
@@ -414,6 +453,28 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
     s += fmt::format("- Every other scenario at most 0.08 m: **{}** (worst `{}`, {}).\n",
                      worst <= 0.08 ? "met" : "not met", worst_name,
                      std::isfinite(worst) ? fmt::format("{:.3f} m", worst) : "no output");
+    {
+      // Every airframe on the indoor default trajectory (the per-airframe table).
+      double worst_frame = -1.0;
+      std::string worst_frame_name;
+      for (const auto& r : runs) {
+        if (r.scenario != "indoor_default" && r.scenario.rfind("drone_", 0) != 0) continue;
+        const MethodResult* m = r.find("mmeloc");
+        if (m == nullptr) continue;
+        const double e = m->scored > 0 ? m->error.mean : std::numeric_limits<double>::infinity();
+        if (e > worst_frame) {
+          worst_frame = e;
+          worst_frame_name = r.scenario;
+        }
+      }
+      if (worst_frame >= 0.0) {
+        s += fmt::format(
+            "- Every airframe on the indoor default trajectory at most 0.05 m: **{}** (worst "
+            "`{}`, {}).\n",
+            worst_frame <= 0.05 ? "met" : "not met", worst_frame_name,
+            std::isfinite(worst_frame) ? fmt::format("{:.3f} m", worst_frame) : "no output");
+      }
+    }
     std::string b;
     for (const auto& x : behind) b += (b.empty() ? "" : ", ") + x;
     s += fmt::format("- mmE-Loc ahead of every baseline (mean error): {} of {} comparisons{}.\n",
@@ -477,18 +538,31 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
         large = large || rows.find(std::string("`") + name + "`") != std::string::npos;
       }
       if (large) {
-        s += "On the 0.6-1.35 m airframes of the catalogue (`drone_x500` ... `drone_s1000_octo`) "
-             "CCT finds the drone (events recall 79-98 %, the box centre within a few px) but "
-             "its range is off: the radar association gates are sized to a 0.4 m drone "
-             "(`alignment.range_gate_m` 0.4 m, `perp_base_m` 0.2 m in "
-             "`config/tracker/tracker.yaml`) while the large box's angular cone takes in "
-             "background points too (radar precision down to 63 % on `drone_s900`), and the "
-             "radar's points lie on the airframe's near side, up to half its height from the "
-             "body origin. `radar-only` (mDrone: every "
-             "moving point, clustered) and `gajo-no-cct` (the centroid of every moving point) "
-             "use the whole airframe's moving points and beat mmE-Loc there. The fix is gates "
-             "from the box's metric extent (box angle x range) and an offset from the radar's "
-             "points to the body origin; both are open.\n\n";
+        // What is left there, from the runs: the share of the error that is a constant offset.
+        std::string per;
+        for (const char* name : {"drone_x500", "drone_x500_plus", "drone_tarot_680_hex",
+                                 "drone_coaxial_x8", "drone_s900", "drone_s1000_octo"}) {
+          const RunResult* r = find_run(runs, name);
+          const MethodResult* m = r != nullptr ? r->find("mmeloc") : nullptr;
+          if (m == nullptr || m->scored == 0) continue;
+          per += fmt::format(
+              "{}`{}` {:.3f} m (bias x / y / z {:+.3f} / {:+.3f} / {:+.3f} m, "
+              "radar precision {:.0f} %)",
+              per.empty() ? "" : "; ", name, m->error.mean, m->bias_W.x(), m->bias_W.y(),
+              m->bias_W.z(), 100 * r->cct.radar_precision);
+        }
+        s += "On the 0.6-1.35 m airframes of the catalogue CCT finds the whole airframe (rotor "
+             "pairs joined by their layout, discs that fall off the cluster absorbed by the "
+             "track) and its radar points: the depth gate of the association grows with the "
+             "box's metric extent, and a range prior (the track's last centroid, moved on at "
+             "its range rate) keeps the ceiling mesh and walls inside a large box's cone out. "
+             "What remains is mostly a constant offset: " +
+             per +
+             ". The radar's points lie on the airframe's underside (belly, landing gear, motor "
+             "housings), up to half its height below the body origin that the ground truth is, "
+             "and the box centre is the rotor plane's; no fused method removes an offset its "
+             "measurement model does not have. The offsets by airframe (the paper's X_O) belong "
+             "to GAJO's measurement model and are open.\n\n";
       }
     }
   }

@@ -42,6 +42,13 @@ nlohmann::json run_json(const RunResult& r) {
   j["start_s"] = r.start_s;
   j["in_view"] = r.in_view;
   j["seed"] = r.seed;
+  if (!r.airframe.model.empty()) {
+    j["airframe"] = {
+        {"model", r.airframe.model},
+        {"size_m", {r.airframe.size_m.x(), r.airframe.size_m.y(), r.airframe.size_m.z()}},
+        {"rotors", r.airframe.rotors},
+        {"rev_per_s", r.airframe.rev_per_s}};
+  }
   j["inputs"] = {{"slices", r.slices},
                  {"scans", r.scans},
                  {"events", r.events},

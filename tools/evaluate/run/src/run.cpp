@@ -36,9 +36,9 @@ constexpr double kMaxTranslationM = 50.0;  // [m]
 }  // namespace
 
 const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names{
-      "mmeloc",     "mmeloc-fixed", "batch-graph",  "ekf",       "cct-only",
-      "gajo-no-cct", "event-mono",  "event-stereo", "radar-only"};
+  static const std::vector<std::string> names{"mmeloc",     "mmeloc-fixed", "batch-graph",
+                                              "ekf",        "cct-only",     "gajo-no-cct",
+                                              "event-mono", "event-stereo", "radar-only"};
   return names;
 }
 
@@ -245,6 +245,11 @@ RunResult run(const RunOptions& o) {
 
   RunResult result;
   result.scenario = sc.name;
+  const scenario::DroneModel& drone = world.drone_model();
+  result.airframe.model = drone.name;
+  result.airframe.size_m = drone.size_m;
+  result.airframe.rotors = static_cast<int>(drone.rotors.size());
+  result.airframe.rev_per_s = drone.rotors.empty() ? 0.0 : drone.rotors.front().rev_per_s;
   result.scenario_file = o.scenario_file;
   result.seconds = o.seconds;
   result.start_s = start_s;

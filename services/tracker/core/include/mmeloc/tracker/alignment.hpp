@@ -10,7 +10,15 @@
 /// A point within the gates of several boxes goes to the box it is relatively nearest to
 /// (d_perp over that box's gate). Of a box's candidates the nearest along the ray is the object:
 /// multipath ghosts travel longer paths and appear behind it, so the box keeps the candidates
-/// within range_gate of the nearest one that has at least min_points such candidates.
+/// within its depth gate of the nearest one that has at least min_points such candidates. The
+/// depth gate is range_gate_m (range noise and the airframe's height) plus the box's own metric
+/// half-extent (along x tan of its angular half-extent): an airframe's points lie within its
+/// half-span of its nearest point at any aspect, whatever the airframe's size.
+/// A tracked box also carries a range prior (where its object's centroid was, predicted to the
+/// scan): its candidates must lie within half the depth gate plus the prior's slack of the
+/// predicted distance, so the ceiling or a wall behind a drone, which lie inside a large box's
+/// cone, neither take over when the drone is missing from a scan nor join its points when the
+/// drone flies within a depth gate of them.
 /// A box with no aligned point is noise (shadow, indicator light: no radar echo); points aligned
 /// with no box are multipath or clutter. Both are dropped by the caller.
 
@@ -33,14 +41,25 @@ struct BoxAlignment {
   [[nodiscard]] bool supported() const { return !points.empty(); }
 };
 
+/// Where a box's object is expected in a scan: its distance from the camera centre predicted to
+/// the scan's stamp, and how far the object may have moved unseen since (max speed x time).
+struct RangePrior {
+  bool valid = false;
+  double distance_m = 0.0;  ///< [m] predicted |P_E| of the object's points
+  double slack_m = 0.0;     ///< [m] added to the box's depth gate
+};
+
 class ConsistencyAlignment {
  public:
   ConsistencyAlignment(const AlignmentParams& params, const geometry::PinholeCamera& camera);
 
   /// Aligns the points of `scan` with `boxes`; out[i] belongs to boxes[i]. `owner` (one per scan
-  /// point, -1 = none) receives the box each point was aligned with.
+  /// point, -1 = none) receives the box each point was aligned with. `priors` is empty or has
+  /// one entry per box; a box with a valid prior only takes points consistent with it.
   void align(std::span<const Box> boxes, const RadarScanE& scan, std::vector<BoxAlignment>& out,
-             std::vector<int>& owner) const;
+             std::vector<int>& owner, std::span<const RangePrior> priors = {}) const;
+  /// [m] depth gate of a box whose nearest candidate lies `along` metres down its ray.
+  [[nodiscard]] double depth_gate(double half_angle_rad, double along) const;
 
   /// [1] unit ray in E through the box centre.
   [[nodiscard]] Eigen::Vector3d ray_through(const Box& box) const;
@@ -58,6 +77,7 @@ class ConsistencyAlignment {
   mutable std::vector<std::vector<Candidate>> candidates_;
   mutable std::vector<Eigen::Vector3d> rays_;
   mutable std::vector<double> max_angle_;
+  mutable std::vector<double> half_angle_;
 };
 
 }  // namespace mmeloc::tracker

@@ -47,7 +47,10 @@ class BoxTracker {
   explicit BoxTracker(const KalmanParams& params);
 
   /// Removes the tracks reported lost last time, predicts every track to t_ns, associates the
-  /// proposals, updates, starts and ends tracks.
+  /// proposals, updates, starts and ends tracks. A confirmed or coasting track also takes the
+  /// unassociated proposals lying mostly inside its predicted box (absorb_inside_fraction) and is
+  /// corrected with their union, if that passes the size gate: an airframe whose rotor discs fall
+  /// apart into several clusters stays one whole-airframe track instead of a track per disc.
   void update(std::int64_t t_ns, std::span<const Proposal> proposals);
 
   /// Live tracks after the last update, plus those that died in it (state kLost), in creation
@@ -73,6 +76,8 @@ class BoxTracker {
   };
   std::vector<Pair> pairs_;
   std::vector<char> proposal_taken_;
+  std::vector<Box> measured_;            // per track: its proposal with the proposals it absorbed
+  std::vector<std::uint32_t> absorbed_;  // proposals one track absorbs (scratch)
 };
 
 }  // namespace mmeloc::tracker

@@ -14,10 +14,10 @@
 ///  6. the landing drone among the drones (descending / moving against hovering);
 ///  7. a DroneMeasurement for the landing drone, every track for monitoring, and per-event and
 ///     per-point decisions for comparison with ground-truth labels.
-/// Per radar scan (feed_radar): the scan is checked, moved into E and stored for the slices, and its
-/// moving targets are tracked (radar-first acquisition, radar_targets.hpp); while the events are
-/// silent it tracks the landing drone on radar alone, and while no event track shows the drone it
-/// measures the confirmed radar target alone (kRadarOnly | kRadarAcquired). While no track shows
+/// Per radar scan (feed_radar): the scan is checked, moved into E and stored for the slices, and
+/// its moving targets are tracked (radar-first acquisition, radar_targets.hpp); while the events
+/// are silent it tracks the landing drone on radar alone, and while no event track shows the drone
+/// it measures the confirmed radar target alone (kRadarOnly | kRadarAcquired). While no track shows
 /// the drone's event cues (weak light), the confirmed event track lined up with that target is the
 /// drone (kRadarAcquired).
 ///
@@ -213,6 +213,7 @@ class Cct {
   std::vector<Box> boxes_;
   std::vector<int> box_track_;  // track index per entry of boxes_
   std::vector<BoxAlignment> alignments_;
+  std::vector<RangePrior> range_priors_;
   std::vector<int> point_owner_;
   std::vector<LandingCandidate> candidates_;
   std::vector<std::uint32_t> radar_only_points_;

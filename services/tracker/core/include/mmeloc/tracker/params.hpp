@@ -35,6 +35,10 @@ struct GridParams {
   /// [1] clusters whose boxes are closer than this fraction of the smaller box's larger side are
   /// merged (one drone's rotor pairs are separated by its body); 0 disables.
   double merge_gap_ratio = 0.5;
+  /// [band thicknesses] two parallel, congruent elongated clusters whose centres lie at most this
+  /// many (mean) thicknesses apart across their long axis are one airframe's rotor pairs, each as
+  /// thick as a rotor disc, joined whatever the airframe's size; 0 disables.
+  double rotor_band_max_spacing = 3.0;
 };
 
 /// Kalman box tracking with IoU association (§4.1.2).
@@ -53,6 +57,10 @@ struct KalmanParams {
   /// proposal for a few ms, which would otherwise drag the drone's track onto the other object
   /// (the track coasts instead, and the merged proposal starts a track of its own).
   double max_area_ratio = 2.0;
+  /// [1] an unassociated proposal with at least this share of its area inside a confirmed track's
+  /// predicted box is part of the track's object (a rotor disc split off its airframe's cluster)
+  /// and joins the track's proposal, as long as the union passes max_area_ratio; 0 disables.
+  double absorb_inside_fraction = 0.5;
 };
 
 /// Radar tracking model (§4.1.1) and the radar input checks.
@@ -68,16 +76,16 @@ struct RadarParams {
 
 /// Radar-first acquisition of moving targets (radar_targets.hpp).
 struct RadarTargetParams {
-  double gate_m = 0.6;                ///< [m] points this near a target's prediction are its own
-  double doppler_alpha = 0.1;         ///< [1] weight of a scan's median Doppler in the running mean
+  double gate_m = 0.6;         ///< [m] points this near a target's prediction are its own
+  double doppler_alpha = 0.1;  ///< [1] weight of a scan's median Doppler in the running mean
   double doppler_tolerance_mps = 1.0;  ///< [m/s] track range rate vs Doppler: drone-like within
-  double min_speed_mps = 0.2;         ///< [m/s] slower is not moving: no confirmation
-  double max_speed_mps = 5.0;         ///< [m/s] faster is no landing multirotor
-  double accel_sigma_mps2 = 3.0;      ///< [m/s^2] white acceleration of the target model
-  double sigma_position_m = 0.15;     ///< [m] noise of a scan's centroid of the target's points
-  double confirm_age_s = 0.5;         ///< [s] tracked this long before it can be confirmed
-  double confirm_seen_ratio = 0.5;    ///< [1] and seen in this share of the scans since its birth
-  int max_missed_scans = 40;          ///< [scans] coasting longer ends the target
+  double min_speed_mps = 0.2;          ///< [m/s] slower is not moving: no confirmation
+  double max_speed_mps = 5.0;          ///< [m/s] faster is no landing multirotor
+  double accel_sigma_mps2 = 3.0;       ///< [m/s^2] white acceleration of the target model
+  double sigma_position_m = 0.15;      ///< [m] noise of a scan's centroid of the target's points
+  double confirm_age_s = 0.5;          ///< [s] tracked this long before it can be confirmed
+  double confirm_seen_ratio = 0.5;     ///< [1] and seen in this share of the scans since its birth
+  int max_missed_scans = 40;           ///< [scans] coasting longer ends the target
   /// While no track shows the drone's event cues (weak light), a confirmed event track whose ray
   /// passes within gate_m of the best confirmed target is the drone (flagged kRadarAcquired).
   bool confirm_event_tracks = true;
@@ -91,7 +99,7 @@ struct AlignmentParams {
   double perp_base_m = 0.2;       ///< [m] perpendicular distance gate from the box ray, at range 0
   double perp_per_m = 0.05;       ///< [m/m] gate growth with the distance along the ray
   double angle_margin_deg = 5.0;  ///< [deg] beyond the box's angular half-extent, still aligned
-  double range_gate_m = 0.4;      ///< [m] depth extent of one object's points along the ray
+  double range_gate_m = 0.25;     ///< [m] depth gate beyond the box's metric half-extent
   int min_points = 1;             ///< [points] an object cluster needs at least this many
   /// [scans] a box stays radar-supported through this many consecutive scans without an aligned
   /// point (sparse clouds miss the drone now and then). Counted in scans, not time, so a radar

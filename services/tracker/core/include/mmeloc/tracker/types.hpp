@@ -40,6 +40,10 @@ struct Box {
 
 /// Intersection over union of two boxes, 0 when either is empty.
 double iou(const Box& a, const Box& b);
+/// [px^2] area of the intersection of two boxes, 0 when they do not overlap.
+double intersection_area(const Box& a, const Box& b);
+/// The smallest box containing both.
+Box bounding_box(const Box& a, const Box& b);
 
 /// One object proposal of the grid detection (§4.1.2): a cluster of connected active cells.
 struct Proposal {
@@ -236,12 +240,12 @@ struct Counters {
   // Tracks and outputs
   std::uint64_t tracks_created = 0;
   std::uint64_t tracks_deleted = 0;
-  std::uint64_t boxes_without_radar = 0;      ///< box-slices with a scan but no aligned point
-  std::uint64_t measurements = 0;             ///< DroneMeasurements returned by feed_events
-  std::uint64_t radar_only_measurements = 0;  ///< DroneMeasurements returned by feed_radar
-  std::uint64_t radar_targets_created = 0;    ///< moving radar targets started
+  std::uint64_t boxes_without_radar = 0;          ///< box-slices with a scan but no aligned point
+  std::uint64_t measurements = 0;                 ///< DroneMeasurements returned by feed_events
+  std::uint64_t radar_only_measurements = 0;      ///< DroneMeasurements returned by feed_radar
+  std::uint64_t radar_targets_created = 0;        ///< moving radar targets started
   std::uint64_t radar_acquired_measurements = 0;  ///< of all measurements, kRadarAcquired ones
-  std::uint64_t track_switches = 0;  ///< measurements flagged kTrackSwitched
+  std::uint64_t track_switches = 0;               ///< measurements flagged kTrackSwitched
 };
 
 }  // namespace mmeloc::tracker

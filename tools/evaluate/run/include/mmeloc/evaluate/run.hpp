@@ -98,7 +98,7 @@ struct ScoredOutput {
   std::int64_t stamp_ns = 0;
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();      ///< [m]
   Eigen::Vector3d truth_W = Eigen::Vector3d::Zero();  ///< [m] interpolated at the stamp
-  double range_m = 0.0;  ///< [m] truth's distance from the camera (error vs distance)
+  double range_m = 0.0;    ///< [m] truth's distance from the camera (error vs distance)
   double speed_mps = 0.0;  ///< [m/s] truth's speed there (error vs velocity; truth_speed_at)
 };
 
@@ -142,8 +142,17 @@ struct CctStats {
   double tracked_fraction = 0;
 };
 
+/// The landing drone of a simulated run, as the scenario's world model has it.
+struct Airframe {
+  std::string model;                                 ///< catalogue name; empty for runs on files
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  ///< [m] length x width x height, props out
+  int rotors = 0;
+  double rev_per_s = 0.0;  ///< [rev/s] nominal rotor speed (the first rotor's)
+};
+
 struct RunResult {
   std::string scenario;  ///< scenario name (file stem)
+  Airframe airframe;
   std::string scenario_file;
   double seconds = 0.0;
   double start_s = 0.0;  ///< [s] the start used (after the in-view search)
@@ -158,8 +167,8 @@ struct RunResult {
   /// Input files by role ("events", "radar_uart", "truth", ...) for runs on files; empty for the
   /// simulator.
   std::vector<std::pair<std::string, std::string>> files;
-  double rss_mb = 0.0;           ///< [MiB] peak resident memory of this process so far
-  double wall_s = 0.0;           ///< [s] wall time of the whole run (simulators included)
+  double rss_mb = 0.0;  ///< [MiB] peak resident memory of this process so far
+  double wall_s = 0.0;  ///< [s] wall time of the whole run (simulators included)
 
   const MethodResult* find(std::string_view method) const;
 };
