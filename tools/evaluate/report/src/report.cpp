@@ -539,30 +539,45 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
       }
       if (large) {
         // What is left there, from the runs: the share of the error that is a constant offset.
-        std::string per;
+        std::string per, offset, noisy;
         for (const char* name : {"drone_x500", "drone_x500_plus", "drone_tarot_680_hex",
                                  "drone_coaxial_x8", "drone_s900", "drone_s1000_octo"}) {
           const RunResult* r = find_run(runs, name);
           const MethodResult* m = r != nullptr ? r->find("mmeloc") : nullptr;
           if (m == nullptr || m->scored == 0) continue;
+          const double share = m->bias_W.norm() / m->error.mean;
           per += fmt::format(
               "{}`{}` {:.3f} m (bias x / y / z {:+.3f} / {:+.3f} / {:+.3f} m, "
-              "radar precision {:.0f} %)",
+              "{:.0f} % of the mean; radar precision {:.0f} %)",
               per.empty() ? "" : "; ", name, m->error.mean, m->bias_W.x(), m->bias_W.y(),
-              m->bias_W.z(), 100 * r->cct.radar_precision);
+              m->bias_W.z(), 100 * share, 100 * r->cct.radar_precision);
+          std::string& list = share >= 0.6 ? offset : noisy;
+          list += fmt::format("{}`{}`", list.empty() ? "" : ", ", name);
         }
         s += "On the 0.6-1.35 m airframes of the catalogue CCT finds the whole airframe (rotor "
              "pairs joined by their layout, discs that fall off the cluster absorbed by the "
              "track) and its radar points: the depth gate of the association grows with the "
              "box's metric extent, and a range prior (the track's last centroid, moved on at "
              "its range rate) keeps the ceiling mesh and walls inside a large box's cone out. "
-             "What remains is mostly a constant offset: " +
-             per +
-             ". The radar's points lie on the airframe's underside (belly, landing gear, motor "
-             "housings), up to half its height below the body origin that the ground truth is, "
-             "and the box centre is the rotor plane's; no fused method removes an offset its "
-             "measurement model does not have. The offsets by airframe (the paper's X_O) belong "
-             "to GAJO's measurement model and are open.\n\n";
+             "What remains: " +
+             per + ".";
+        if (!offset.empty()) {
+          s += " Where the bias is most of the error (" + offset +
+               ") it is a constant offset: the radar's points lie on the airframe's underside "
+               "(belly, landing gear, motor housings), up to half its height below the body "
+               "origin that the ground truth is, and the box centre is the rotor plane's; no "
+               "fused method removes an offset its measurement model does not have, and the "
+               "offsets by airframe (the paper's X_O) belong to GAJO's measurement model "
+               "(open).";
+        }
+        if (!noisy.empty()) {
+          s += " Where it is not (" + noisy +
+               ") the error varies: a radar precision below 100 % means part of the scans "
+               "still give the box background points (on `drone_s900` the ceiling mesh, 1-2 m "
+               "above its 3-4 m band, lies inside its 0.5 rad box cone), and the box centre "
+               "error (Fig. 24) shows how far the box sits off the airframe.";
+        }
+        s += "\n\n";
       }
     }
   }
