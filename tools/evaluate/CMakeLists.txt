@@ -1,4 +1,4 @@
-# The evaluation (issue 8): baselines the paper compares mmE-Loc against, run on the same data,
+# The evaluation: baselines the paper compares mmE-Loc against, run on the same data,
 # three ways: in one process on the simulator (run), on a pad's files (files), and on the
 # recording of a real-time run over DDS (recording).
 add_subdirectory(core)

@@ -1,4 +1,4 @@
-// mmeloc-evaluate: the evaluation (issue 8). `run` evaluates methods in one process on one
+// mmeloc-evaluate: the evaluation. `run` evaluates methods in one process on one
 // scenario and prints a table (optionally JSON); `files` does the same on a pad's files (events,
 // radar, IMU, ground truth); `suite` runs every scenario of a folder with every method and writes
 // docs/results.md, its JSON and its plots; `recording` evaluates the recording of a real-time run

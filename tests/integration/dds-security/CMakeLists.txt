@@ -1,5 +1,5 @@
 # DDS Security with the certificates deploy/security/make-certs.sh writes: who may speak, and who
-# may not (issue 10).
+# may not.
 mmeloc_add_unit_test(NAME mmeloc_dds_security_tests
   SOURCES test_dds_security.cpp
   LINK mmeloc::dds

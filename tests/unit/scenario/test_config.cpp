@@ -38,10 +38,11 @@ TEST(ScenarioConfigFiles, GivenTheScenarioFolderWhenEveryFileIsLoadedThenAllLoad
     names.insert(s.name);
   }
   for (const char* expected :
-       {"indoor_default", "outdoor_default", "drone_mavic2", "drone_m30t", "illumination_weak",
-        "illumination_light", "background_light", "background_severe", "distance_near",
-        "distance_far", "occlusion_25", "occlusion_50", "velocity_slow", "velocity_rapid",
-        "descent_landing", "square_spiral", "multi_drone", "distractors_all"}) {
+       {"indoor_default",    "outdoor_default",    "drone_mavic2",       "drone_m30t",
+        "illumination_weak", "illumination_light", "background_light",   "background_severe",
+        "distance_near",     "distance_far",       "occlusion_25",       "occlusion_50",
+        "velocity_slow",     "velocity_rapid",     "descent_landing",    "square_spiral",
+        "multi_drone",       "distractors_all",    "illumination_night", "illumination_dusk"}) {
     EXPECT_EQ(names.count(expected), 1u) << expected;
   }
 }
@@ -82,6 +83,8 @@ TEST(ScenarioConfigFiles, GivenEachCaseWhenLoadedThenItDiffersFromTheDefaultAsDo
   EXPECT_EQ(load("drone_mavic2").drone.model.name, "dji_mavic_2");
   EXPECT_EQ(load("drone_m30t").drone.model.name, "dji_m30t");
   EXPECT_DOUBLE_EQ(load("illumination_weak").scene.illuminance_lux, 50.0);
+  EXPECT_DOUBLE_EQ(load("illumination_dusk").scene.illuminance_lux, 20.0);
+  EXPECT_DOUBLE_EQ(load("illumination_night").scene.illuminance_lux, 5.0);
   EXPECT_DOUBLE_EQ(load("illumination_light").scene.illuminance_lux, 1000.0);
   EXPECT_DOUBLE_EQ(load("occlusion_25").occlusion.fraction, 0.25);
   EXPECT_DOUBLE_EQ(load("occlusion_50").occlusion.fraction, 0.5);

@@ -1,6 +1,6 @@
 // CCT (paper §4.1) on the shipped scenarios, judged against the simulators' ground truth: the
 // per-event and per-point labels of the simulated event camera and radar, and the true drone
-// position projected through the calibration. The figures are issue 5's.
+// position projected through the calibration. The figures are the paper's (Fig. 2c, §6.3, Fig. 24).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -82,6 +82,15 @@ void expect_landing_track_stays_on_the_drone(const te::EvalResult& r) {
 void expect_one_landing_id(const te::EvalResult& r) {
   EXPECT_EQ(r.id_switches, 0u);
   EXPECT_EQ(r.landing_ids.size(), 1u);
+}
+
+void expect_identification_figures(const te::EvalResult& r) {
+  // §6.3 drone identification >= 90 % for both modalities (Fig. 24's goal on every airframe).
+  for (const auto* c : {&r.event_confusion, &r.radar_confusion}) {
+    const char* what = c == &r.event_confusion ? "events" : "radar points";
+    EXPECT_GE(c->drone_recall(), 0.90) << what;
+    EXPECT_GE(c->drone_precision(), 0.90) << what;
+  }
 }
 
 }  // namespace
@@ -240,4 +249,32 @@ TEST(TrackerEval, GivenBadInputAndTheRadarStoppingThenCountedSkippedAndTrackedOn
   EXPECT_GE(static_cast<double>(r.silent_tracked_slices), 0.95 * r.silent_visible_slices);
   EXPECT_GE(r.silent_flagged_measurements, r.silent_tracked_slices);
   expect_one_landing_id(r);
+}
+
+// GIVEN descent_landing's Mini 3 Pro hovering before its descent, whose front and rear rotor
+//       pairs the grid detection sees as two bands with the quiet body between them (gap 1.4
+//       band thicknesses, beyond merge_gap_ratio)
+// THEN one whole-airframe box: its centre within 3 px of the drone's true image centre (on one
+//      rotor pair it was 39 px off), the events and points of both pairs the landing drone's
+TEST(TrackerEval, GivenADroneSeenAsTwoRotorBandsThenTheBoxCoversTheWholeAirframe) {
+  const te::EvalResult r = run_in_view("descent_landing", 2.0);
+  EXPECT_LE(r.box_error_px.median, 3.0);
+  EXPECT_GE(r.tracked_fraction(), 0.95);
+  expect_identification_figures(r);
+  expect_landing_track_stays_on_the_drone(r);
+  expect_one_landing_id(r);
+}
+
+// GIVEN large airframes on the indoor default trajectory: the 0.6 m Holybro X500 and the 1.35 m
+//       eight-rotor S1000 (a 480 px box at 3 m whose cone holds the ceiling mesh and walls)
+// THEN events and radar points identified at >= 90 % recall and precision, tracked throughout
+TEST(TrackerEval, GivenAFourAndAnEightRotorLargeAirframeThenIdentifiedAndTracked) {
+  for (const char* scenario : {"drone_x500", "drone_s1000_octo"}) {
+    SCOPED_TRACE(scenario);
+    const te::EvalResult r = run_in_view(scenario, 2.0);
+    expect_identification_figures(r);
+    EXPECT_GE(r.tracked_fraction(), 0.95);
+    expect_landing_track_stays_on_the_drone(r);
+    expect_one_landing_id(r);
+  }
 }

@@ -256,7 +256,9 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
                     {"DJI M30T (indoors here)", "drone_m30t", {}, {}, {}, {}}},
                    "");
   robustness_table(s, runs, "Fig. 17: impact of environment and illumination",
-                   {{"weak (50 lx)", "illumination_weak", 0.103, {}, {}, {}},
+                   {{"night (5 lx)", "illumination_night", {}, {}, {}, {}},
+                    {"dusk (20 lx)", "illumination_dusk", {}, {}, {}, {}},
+                    {"weak (50 lx)", "illumination_weak", 0.103, {}, {}, {}},
                     {"normal (400 lx)", "indoor_default", 0.083, {}, {}, {}},
                     {"light (1000 lx)", "illumination_light", {}, {}, {}, {}},
                     {"outdoor", "outdoor_default", 0.135, {}, {}, {}}},

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The file-based evaluation (issue 8, "On recordings and files"): the methods of run.hpp on
+/// The file-based evaluation ("On recordings and files"): the methods of run.hpp on
 /// files from a real pad (or any source), through the same engine (engine.hpp) as the simulator
 /// run. Inputs (file_inputs.hpp): events, radar (UART capture or DCA1000 raw + .cfg), IMU CSV
 /// (optional), ground truth (TUM), the calibration and the tracker / optimizer configurations;

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The over-DDS way of the evaluation (issue 8): what a recording of a real-time run holds, as
+/// The over-DDS way of the evaluation: what a recording of a real-time run holds, as
 /// plain data (DroneLocation outputs with their stage stamps, the simulator's GroundTruth,
 /// ServiceHealth reports), and its metrics: 3D error against the recorded ground truth (aligned by
 /// the outputs' own stamps), updates per second, end-to-end and per-stage latency from the stage
@@ -45,12 +45,12 @@ struct RecordedHealth {
 struct RecordedRun {
   std::string source;  ///< the recording's path, for the report
   std::string pad;
-  evaluation::Trajectory truth;             ///< GroundTruth p_W, stamp order
-  std::vector<RecordedLocation> locations;  ///< DroneLocation, arrival order
-  std::vector<RecordedHealth> health;       ///< ServiceHealth of the pad's services
+  evaluation::Trajectory truth;                         ///< GroundTruth p_W, stamp order
+  std::vector<RecordedLocation> locations;              ///< DroneLocation, arrival order
+  std::vector<RecordedHealth> health;                   ///< ServiceHealth of the pad's services
   std::map<std::string, std::uint64_t> topic_messages;  ///< per topic, this pad
-  std::uint64_t missing = 0;         ///< samples the recorder logged as missing (all topics)
-  std::uint64_t undecodable = 0;     ///< samples that did not decode as their topic's type
+  std::uint64_t missing = 0;      ///< samples the recorder logged as missing (all topics)
+  std::uint64_t undecodable = 0;  ///< samples that did not decode as their topic's type
 };
 
 struct RecordingEvalOptions {
@@ -69,9 +69,9 @@ struct StageLatency {
 
 struct ServiceUsage {
   std::string instance;
-  std::size_t reports = 0;  ///< health reports in the window
+  std::size_t reports = 0;                           ///< health reports in the window
   double cpu_cores_mean = 0.0, cpu_cores_max = 0.0;  ///< [cores]
-  double rss_mb = 0.0;       ///< [MiB] largest resident set in the window
+  double rss_mb = 0.0;                               ///< [MiB] largest resident set in the window
   double peak_rss_mb = 0.0;  ///< [MiB] largest peak resident set reported (start-up included)
 };
 
@@ -82,13 +82,13 @@ struct RecordingResult {
   std::size_t scored = 0;       ///< with a position, aligned to the truth
   std::size_t unaligned = 0;    ///< with a position, outside the truth's span or in a gap
   evaluation::ErrorStats error;
-  double truth_span_s = 0.0;    ///< [s] sensor time covered by the recorded ground truth
-  double updates_per_s = 0.0;   ///< [Hz] scored outputs per second of truth_span_s
-  LatencyStats latency;         ///< end to end: source complete -> optimizer out
+  double truth_span_s = 0.0;   ///< [s] sensor time covered by the recorded ground truth
+  double updates_per_s = 0.0;  ///< [Hz] scored outputs per second of truth_span_s
+  LatencyStats latency;        ///< end to end: source complete -> optimizer out
   std::vector<StageLatency> stages;
   std::vector<ServiceUsage> services;  ///< by instance name
-  double cpu_cores = 0.0;  ///< [cores] sum of the services' means
-  double rss_mb = 0.0;     ///< [MiB] sum of the services' largest resident sets
+  double cpu_cores = 0.0;              ///< [cores] sum of the services' means
+  double rss_mb = 0.0;                 ///< [MiB] sum of the services' largest resident sets
   std::map<std::string, std::uint64_t> topic_messages;
   std::uint64_t missing = 0, undecodable = 0;
 };

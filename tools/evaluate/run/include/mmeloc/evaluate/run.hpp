@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The in-process, deterministic evaluation (issue 8, paper §6): one scenario file, seed and span
+/// The in-process, deterministic evaluation (paper §6): one scenario file, seed and span
 /// through the simulated sensors (tracker_eval::simulate_inputs: the event slices and radar scans
 /// exactly as the tracker node receives them), CCT, and every selected method on the same data,
 /// each output aligned to the scenario's ground truth by its own stamp. run() is the simulator
