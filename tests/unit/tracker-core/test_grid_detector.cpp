@@ -3,6 +3,8 @@
 // by hand below.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "mmeloc/tracker/grid_detector.hpp"
 
 using mmeloc::tracker::Box;
@@ -28,6 +30,16 @@ void fill(GridDetector& g, int x0, int x1, int y0, int y1, std::int64_t t) {
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) g.add(t, x, y, x % 2 == 0 ? 1 : 0);
   }
+}
+// The proposals of two filled rectangles [x0, x1] x [y0, y1] on a 320 x 320 sensor.
+struct Rect {
+  int x0, x1, y0, y1;
+};
+std::vector<Proposal> detect_two(const GridParams& p, Rect a, Rect b) {
+  GridDetector g(p, 320, 320);
+  fill(g, a.x0, a.x1, a.y0, a.y1, 10);
+  fill(g, b.x0, b.x1, b.y0, b.y1, 10);
+  return g.detect(100);
 }
 }  // namespace
 
@@ -111,42 +123,24 @@ TEST(GridDetector, GivenObjectsFartherThanTheMergeGapWhenDetectedThenKeptApart) 
 // WHEN detected with rotor_band_max_spacing 3 THEN one proposal spanning both; at 4 thicknesses
 //      apart, or for two round blobs at the same spacing (no rotor pair is round), two
 TEST(GridDetector, GivenTwoParallelRotorBandsWhenDetectedThenOneAirframeWhatevertheGapRatio) {
-  GridDetector bands(params(0.5, 3.0), 320, 320);
-  fill(bands, 0, 63, 100, 131, 10);
-  fill(bands, 0, 63, 178, 209, 10);
-  const auto& m = bands.detect(100);
+  const Rect front{0, 63, 100, 131}, rear{0, 63, 178, 209};
+  const std::vector<Proposal> m = detect_two(params(0.5, 3.0), front, rear);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_EQ(m[0].box, (Box{-0.5, 99.5, 64.0, 110.0}));
   EXPECT_EQ(m[0].events, 2u * 64u * 32u);
-
-  GridDetector without(params(0.5, 0.0), 320, 320);
-  fill(without, 0, 63, 100, 131, 10);
-  fill(without, 0, 63, 178, 209, 10);
-  EXPECT_EQ(without.detect(100).size(), 2u);
-
-  GridDetector far(params(0.5, 3.0), 320, 320);
-  fill(far, 0, 63, 100, 131, 10);
-  fill(far, 0, 63, 228, 259, 10);  // centres 128 px = 4 thicknesses apart
-  EXPECT_EQ(far.detect(100).size(), 2u);
-
-  GridDetector round(params(0.5, 3.0), 320, 320);
-  fill(round, 0, 31, 100, 131, 10);
-  fill(round, 0, 31, 178, 209, 10);  // 32 x 32 blobs: gap 46 > 16, not elongated
-  EXPECT_EQ(round.detect(100).size(), 2u);
+  EXPECT_EQ(detect_two(params(0.5, 0.0), front, rear).size(), 2u);  // without the rule
+  // Centres 128 px = 4 thicknesses apart.
+  EXPECT_EQ(detect_two(params(0.5, 3.0), front, {0, 63, 228, 259}).size(), 2u);
+  // 32 x 32 blobs: gap 46 > 16, not elongated.
+  EXPECT_EQ(detect_two(params(0.5, 3.0), {0, 31, 100, 131}, {0, 31, 178, 209}).size(), 2u);
 }
 
 // GIVEN the same airframe yawed a quarter turn: two 32 x 64 px vertical bands side by side
 // WHEN detected THEN one proposal; bands of unlike length (64 and 128 px: not congruent), two
 TEST(GridDetector, GivenVerticalRotorBandsWhenDetectedThenJoinedOnlyWhenCongruent) {
-  GridDetector g(params(0.5, 3.0), 320, 320);
-  fill(g, 100, 131, 0, 63, 10);
-  fill(g, 178, 209, 0, 63, 10);
-  const auto& m = g.detect(100);
+  const std::vector<Proposal> m =
+      detect_two(params(0.5, 3.0), {100, 131, 0, 63}, {178, 209, 0, 63});
   ASSERT_EQ(m.size(), 1u);
   EXPECT_EQ(m[0].box, (Box{99.5, -0.5, 110.0, 64.0}));
-
-  GridDetector unlike(params(0.5, 3.0), 320, 320);
-  fill(unlike, 100, 131, 0, 63, 10);
-  fill(unlike, 178, 209, 0, 127, 10);
-  EXPECT_EQ(unlike.detect(100).size(), 2u);
+  EXPECT_EQ(detect_two(params(0.5, 3.0), {100, 131, 0, 63}, {178, 209, 0, 127}).size(), 2u);
 }
