@@ -52,6 +52,11 @@ void BoxTracker::correct(KfTrack& t, const Box& z) const {
   t.P = I_KH * t.P * I_KH.transpose() + K * R * K.transpose();
 }
 
+bool BoxTracker::within_size_gate(const Box& z, const Box& predicted) const {
+  const double a = z.area(), ap = predicted.area();
+  return a <= params_.max_area_ratio * ap && a * params_.max_area_ratio >= ap;
+}
+
 void BoxTracker::update(std::int64_t t_ns, std::span<const Proposal> proposals) {
   // Tracks reported lost in the previous update go now.
   std::erase_if(tracks_, [](const KfTrack& t) { return t.state == TrackState::kLost; });
@@ -68,10 +73,7 @@ void BoxTracker::update(std::int64_t t_ns, std::span<const Proposal> proposals) 
     const Box predicted = tracks_[i].box();
     const bool gate_size = tracks_[i].state != TrackState::kTentative;
     for (std::size_t j = 0; j < proposals.size(); ++j) {
-      if (gate_size) {
-        const double a = proposals[j].box.area(), ap = predicted.area();
-        if (a > params_.max_area_ratio * ap || a * params_.max_area_ratio < ap) continue;
-      }
+      if (gate_size && !within_size_gate(proposals[j].box, predicted)) continue;
       const double o = iou(predicted, proposals[j].box);
       if (o >= params_.iou_threshold && o > 0.0) {
         pairs_.push_back({o, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
@@ -110,8 +112,7 @@ void BoxTracker::update(std::int64_t t_ns, std::span<const Proposal> proposals) 
       absorbed_.push_back(static_cast<std::uint32_t>(j));
     }
     if (absorbed_.empty()) continue;
-    const double a = merged.area(), ap = predicted.area();
-    if (a > params_.max_area_ratio * ap || a * params_.max_area_ratio < ap) continue;
+    if (!within_size_gate(merged, predicted)) continue;
     for (std::uint32_t j : absorbed_) proposal_taken_[j] = 1;
     if (t.proposal < 0) t.proposal = static_cast<int>(absorbed_.front());
     measured_[i] = merged;

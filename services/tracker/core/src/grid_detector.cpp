@@ -204,10 +204,8 @@ void GridDetector::merge_close_proposals() {
             !rotor_band_pair(a, b, params_.rotor_band_max_spacing)) {
           continue;
         }
-        const double x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
-        const double x1 = std::max(a.x + a.w, b.x + b.w), y1 = std::max(a.y + a.h, b.y + b.h);
         Proposal& keep = proposals_[i];
-        keep.box = {x0, y0, x1 - x0, y1 - y0};
+        keep.box = bounding_box(a, b);
         keep.events += proposals_[j].events;
         keep.on_events += proposals_[j].on_events;
         keep.cells += proposals_[j].cells;

@@ -63,6 +63,8 @@ class BoxTracker {
  private:
   void predict(KfTrack& t, double dt_s) const;
   void correct(KfTrack& t, const Box& z) const;
+  /// A confirmed track's size gate: z's area within max_area_ratio of the predicted box's.
+  [[nodiscard]] bool within_size_gate(const Box& z, const Box& predicted) const;
 
   KalmanParams params_;
   std::vector<KfTrack> tracks_;
