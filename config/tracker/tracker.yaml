@@ -120,6 +120,12 @@ alignment:
   # Counted in scans (40 = 200 ms at 200 Hz, the radar timeout): while no scan arrives nothing is
   # lost. The simulated indoor default misses the drone for 50-150 ms now and then.
   support_hold_scans: 40  # [scans]
+  # The camera sees the nearest object along a box's ray, the radar also what lies behind a small
+  # drone: a radar target in the box's cone nearer than the box's range for this long moves the
+  # range to it (the first scans may have found the ceiling before the drone). Twice the time an
+  # object crossing the cone spends in it: a 0.25 m cone (box plus angle margin at 2-3 m) crossed
+  # at 5 m/s (the fastest a drone lands; a thrown ball is faster) is 50 ms.
+  nearer_return_age_s: 0.1  # [s]
 
 micro_motion:
   bin_px: 5               # [px] the paper's 5 x 5 px bins

@@ -151,6 +151,40 @@ TEST(Cct, GivenADroneLikeBoxWithoutAnyRadarEchoWhenTrackedThenDroppedAsNoise) {
   EXPECT_EQ(pd->decisions[0], PointDecision::kClutter);
 }
 
+TEST(Cct, GivenTheCeilingBehindTheDroneFoundFirstThenTheRangeMovesToTheNearerDroneOnceItIsSeen) {
+  // GIVEN a drone 4 m up whose echo the first scans miss (walls at its range hide it until the
+  // radar has learned the static scene) and a static reflector 2.5 m behind it on its ray
+  Scene scene;
+  SimDrone d = drone_at(0.3, -0.2, 4.0);
+  d.radar_echo = false;
+  scene.drones = {d};
+  scene.multipath_ghost = false;
+  scene.clutter_E = {d.p0_E * (6.5 / d.p0_E.norm())};
+  std::vector<std::pair<std::int64_t, DroneMeasurement>> ms;
+  scene.on_slice = [&](std::int64_t t, const std::optional<DroneMeasurement>& m) {
+    if (m) ms.emplace_back(t, *m);
+  };
+  scene.run(0.2);
+  // the box is supported by the only return in its cone: the range is the ceiling's
+  ASSERT_FALSE(ms.empty());
+  EXPECT_NEAR(ms.back().second.radar_distance_m, 6.5, 0.1);
+  // WHEN the drone's echo comes
+  const std::int64_t echo_ns = scene.now_ns();
+  scene.drones[0].radar_echo = true;
+  ms.clear();
+  scene.run(0.4);
+  // THEN within nearer_return_age_s (0.1 s) and a few scans the range is the drone's, and stays
+  const double drone_range = d.p0_E.norm();
+  int late = 0;
+  for (const auto& [t, m] : ms) {
+    if (t - echo_ns < 150'000'000) continue;
+    ++late;
+    EXPECT_NEAR(m.radar_distance_m, drone_range, 0.15) << 1e-9 * static_cast<double>(t - echo_ns);
+  }
+  EXPECT_GT(late, 200);
+  EXPECT_GE(scene.cct().counters().range_priors_moved_nearer, 1u);
+}
+
 TEST(Cct, GivenNoRadarAtAllWhenTrackedThenEventsOnlyMeasurementsSaySo) {
   Scene scene;
   scene.radar_on = false;

@@ -96,6 +96,7 @@ TEST(TrackerParams, GivenTheShippedFileWhenParsedThenItEqualsTheStructDefaults) 
   EXPECT_DOUBLE_EQ(file.classifier.symmetry_release_ratio,
                    defaults.classifier.symmetry_release_ratio);
   EXPECT_EQ(file.alignment.support_hold_scans, defaults.alignment.support_hold_scans);
+  EXPECT_DOUBLE_EQ(file.alignment.nearer_return_age_s, defaults.alignment.nearer_return_age_s);
   EXPECT_EQ(file.landing.switch_slices, defaults.landing.switch_slices);
   EXPECT_DOUBLE_EQ(file.input.radar_only_gate_m, defaults.input.radar_only_gate_m);
 }

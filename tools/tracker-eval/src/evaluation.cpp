@@ -352,6 +352,8 @@ EvalResult evaluate(const EvalOptions& o) {
       }
       const Eigen::Vector3d truth_E = T_EW * truth.p_W;
       std::fprintf(stderr, " || truth_E (%.2f %.2f %.2f)", truth_E.x(), truth_E.y(), truth_E.z());
+      if (m) std::fprintf(stderr, " m D %.2f p_E (%.2f %.2f %.2f)", m->radar_distance_m,
+                          m->p_E.x(), m->p_E.y(), m->p_E.z());
       for (const auto& rt : cct.radar_targets().targets()) {
         if (rt.hits < 20) continue;
         std::fprintf(stderr, " | rt %u p(%.2f %.2f %.2f) |v| %.2f rr %.2f dop %.2f h %u/%u%s", rt.id,

@@ -689,7 +689,8 @@ void FmcwProcessor::Impl::cfar(const std::vector<float>& pw, bool moving,
       const auto [sr, nr] = sum(b + rc.guard_cells + 1, b + rc.guard_cells + rc.training_cells);
       if (nl + nr == 0) continue;
       const float noise = static_cast<float>(cfar_noise(rc.mode, sl, nl, sr, nr));
-      if (!(cut > r_scale * noise)) continue;
+      // A zero noise estimate (cells the input never filled) leaves the test undefined.
+      if (!(noise > 0.0f) || !(cut > r_scale * noise)) continue;
       ++stats.range_cfar_hits;
       // Doppler CFAR at the same range bin, cyclic (Doppler wraps).
       double sd_lo = 0.0, sd_hi = 0.0;

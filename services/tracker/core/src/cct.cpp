@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace mmeloc::tracker {
@@ -281,6 +282,7 @@ void Cct::align_radar(RadarScanE* scan) {
     p.valid = true;
     p.distance_m = ev.obs.centroid_E.norm() + rate * dt;
     p.slack_m = v_max * dt;
+    move_prior_to_nearer_return(boxes_[b], *scan, p);
   }
   alignment_.align(boxes_, *scan, alignments_, point_owner_, range_priors_);
   for (std::size_t b = 0; b < boxes_.size(); ++b) {
@@ -307,6 +309,40 @@ void Cct::align_radar(RadarScanE* scan) {
     ev.obs = obs;
     ev.has_obs = true;
     ev.ranges->push({obs.stamp_ns, obs.D_m});
+  }
+}
+
+// What the camera shows along a box's ray is the nearest object in its cone; the radar also sees
+// what lies behind a small drone (ceiling, walls). So a persistent return in the cone nearer than
+// the prior's gate means the prior holds on to something behind the drone, which the first scans
+// found while the drone itself was not yet detected (at start-up the moving-target pass has no
+// scene yet, and walls at the drone's range hide it): the prior moves to the nearer return.
+// Persistent: tracked for nearer_return_age_s (longer than anything crossing the cone stays in it)
+// and seen in confirm_seen_ratio of its scans, and in this one. Nothing farther ever takes a prior
+// over, so the ceiling behind the drone cannot.
+void Cct::move_prior_to_nearer_return(const Box& box, const RadarScanE& scan, RangePrior& prior) {
+  const Eigen::Vector3d ray = alignment_.ray_through(box);
+  const double half_angle = alignment_.angular_half_extent(box, ray);
+  const double max_angle = half_angle + params_.alignment.angle_margin_deg * std::numbers::pi / 180.0;
+  const double lower =
+      prior.distance_m - 0.5 * alignment_.depth_gate(half_angle, prior.distance_m) - prior.slack_m;
+  const RadarTargetParams& rp = params_.radar_targets;
+  double nearest = lower;
+  for (const RadarTarget& t : radar_targets_.targets()) {
+    if (t.observed_seq != scan.seq) continue;
+    const double age_s = 1e-9 * static_cast<double>(t.stamp_ns - t.born_ns);
+    const double seen = static_cast<double>(t.hits) / static_cast<double>(std::max(1u, t.scans));
+    if (age_s < params_.alignment.nearer_return_age_s || seen < rp.confirm_seen_ratio) continue;
+    const Eigen::Vector3d& c = t.observation.centroid_E;
+    const double d = c.norm();
+    if (!(d < nearest)) continue;
+    if (std::acos(std::clamp(c.dot(ray) / d, -1.0, 1.0)) > max_angle) continue;
+    nearest = d;
+  }
+  if (nearest < lower) {
+    prior.distance_m = nearest;
+    prior.slack_m = 0.0;
+    ++counters_.range_priors_moved_nearer;
   }
 }
 

@@ -73,6 +73,7 @@ Params parse_params(const config::Reader& r) {
   p.alignment.range_gate_m = a.required<double>("range_gate_m", {0.0, 100.0}, "m");
   p.alignment.min_points = a.required<int>("min_points", {1, 1000}, "points");
   p.alignment.support_hold_scans = a.required<int>("support_hold_scans", {0, 100'000}, "scans");
+  p.alignment.nearer_return_age_s = a.required<double>("nearer_return_age_s", {0.0, 60.0}, "s");
   if (p.alignment.perp_base_m <= 0.0 && p.alignment.perp_per_m <= 0.0) {
     a.fail("perp_base_m", "perp_base_m and perp_per_m cannot both be 0 (no point could align)");
   }

@@ -150,6 +150,7 @@ class Cct {
   void reset_state();
   void sync_evidence();
   void align_radar(RadarScanE* scan);
+  void move_prior_to_nearer_return(const Box& box, const RadarScanE& scan, RangePrior& prior);
   void update_evidence(std::int64_t slice_end_ns);
   void estimate_motion(Evidence& ev, const KfTrack& t, std::int64_t now_ns) const;
   void acquire_by_radar(std::int64_t slice_end_ns);

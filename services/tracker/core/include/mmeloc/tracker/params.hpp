@@ -105,6 +105,9 @@ struct AlignmentParams {
   /// point (sparse clouds miss the drone now and then). Counted in scans, not time, so a radar
   /// gap does not demote a drone before the radar counts as silent.
   int support_hold_scans = 40;
+  /// [s] a radar target in a box's cone nearer than the box's range for this long takes the
+  /// range over (the camera sees the nearest object along the ray)
+  double nearer_return_age_s = 0.1;
 };
 
 /// Periodic micro-motion extraction (§4.1.3 (i)).

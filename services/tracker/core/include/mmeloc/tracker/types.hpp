@@ -267,6 +267,7 @@ struct Counters {
   std::uint64_t tracks_created = 0;
   std::uint64_t tracks_deleted = 0;
   std::uint64_t boxes_without_radar = 0;          ///< box-slices with a scan but no aligned point
+  std::uint64_t range_priors_moved_nearer = 0;    ///< a box's range moved to a nearer return
   std::uint64_t measurements = 0;                 ///< DroneMeasurements returned by feed_events
   std::uint64_t radar_only_measurements = 0;      ///< DroneMeasurements returned by feed_radar
   std::uint64_t radar_targets_created = 0;        ///< moving radar targets started
