@@ -125,6 +125,48 @@ TEST(Structure, GivenFourRotorDiscsSymmetricAboutTheCentreWhenScoredThenHighForF
   for (const auto& e : r.ellipses) EXPECT_NEAR(e.major_px, 50.0, 2.5);
 }
 
+TEST(Structure, GivenRotorPairsMergedSideBySideThenEachClusterIsCentredOnItsPairsMidpoint) {
+  // GIVEN a quad-X whose left and right discs are 4 px apart (hubs 22 px off the centre line,
+  // radius 20 px), closer than a 5 px micro-motion bin: each pair is one bin cluster but two
+  // pixel blobs, and the outline's longest chain, hence the fit, is one of its discs (as for a
+  // Mini 3 Pro in bright light, whose discs' events reach the full blade span)
+  const auto quad = test::DroneSprite::quad(640, 360, 22, 48, 20);
+  std::vector<test::Event> ev;
+  quad.emit(0, 20000, kW, kH, ev);
+  const StructureResult r = extract(ev, box_around(quad));
+  // THEN two clusters, centred on the pairs' midpoints (640, 360 -+ 48), which mirror each other
+  // through the box centre: a point-symmetric layout for the symmetry test
+  ASSERT_EQ(r.ellipses.size(), 2u);
+  for (const RotorEllipse& e : r.ellipses) {
+    EXPECT_NEAR(e.centre.x(), 640.0, 2.0);
+    EXPECT_NEAR(std::abs(e.centre.y() - 360.0), 48.0, 2.0);
+  }
+  EXPECT_GT(r.symmetry.score, mmeloc::tracker::ClassifierParams{}.symmetry_min);
+}
+
+TEST(Structure, GivenADroneCutByTheImageTopThenItsVisibleRotorsAreSymmetricAlongTheBorder) {
+  // GIVEN a quad-X above the image's top row: its far rotors out of view, the near ones' hubs
+  // 2 px above the border (radius 17 px: 15 px of each disc in view), and a box from the border
+  // to 6 px below them (the Kalman box of a drone moving out of view lags its shrinking part)
+  const auto quad = test::DroneSprite::quad(640, -32, 21, 30, 17);
+  std::vector<test::Event> ev;
+  quad.emit(0, 20000, kW, kH, ev);
+  std::erase_if(ev, [](const test::Event& e) { return e.y < 0 || e.y >= kH; });
+  const Box cut{640.0 - 38.5, 0.0, 77.0, 21.5};
+  const StructureResult r = extract(ev, cut);
+  // THEN two clusters, mirror images along the border (x) about the box centre, but both
+  // towards the border from the box centre's row (a cut disc's events crowd at the cut): as
+  // points they are no mirrors, and only the uncut axis is tested
+  ASSERT_EQ(r.ellipses.size(), 2u);
+  EXPECT_NEAR(std::abs(r.ellipses[0].centre.x() - 640.0), 21.0, 3.0);
+  EXPECT_NEAR(r.ellipses[0].centre.x() + r.ellipses[1].centre.x(), 2.0 * 640.0, 3.0);
+  for (const RotorEllipse& e : r.ellipses) EXPECT_LT(e.centre.y(), cut.cy() - 1.0);
+  EXPECT_LT(score_symmetry(r.ellipses, cut.centre(), StructureParams{}).score,
+            mmeloc::tracker::ClassifierParams{}.symmetry_min);
+  EXPECT_GT(r.symmetry.score, mmeloc::tracker::ClassifierParams{}.symmetry_min);
+  EXPECT_EQ(r.symmetry.rotor_count, 2);
+}
+
 TEST(Structure, GivenSixRotorDiscsOnACircleWhenScoredThenHighForSixRotors) {
   const auto hex = test::DroneSprite::hex(640, 360, 80, 25);
   std::vector<test::Event> ev;

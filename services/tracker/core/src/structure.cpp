@@ -81,8 +81,10 @@ struct StructureExtractor::Scratch {
     int c0, r0, c1, r1;  // bin bounds, inclusive (rim included)
     std::uint32_t bins = 0;
     std::uint32_t events = 0;
+    double sum_x = 0.0, sum_y = 0.0;  // [px x events] event-weighted bin centres
   };
   std::vector<Cluster> clusters;
+  std::vector<RotorEllipse> projected;  // centres on the uncut axis of a border-cut box
   // One cluster's pixel mask with a one-pixel frame, and the work images of its outline.
   std::vector<std::uint8_t> blob, tmp, comp, outside;
   std::vector<std::uint32_t> candidates;
@@ -155,7 +157,11 @@ StructureResult StructureExtractor::extract(const Box& box, const MicroMotionHis
         s.stack.pop_back();
         const int bc = static_cast<int>(b) % br.cols, brow = static_cast<int>(b) / br.cols;
         ++cl.bins;
-        cl.events += hist.on(br.bx0 + bc, br.by0 + brow) + hist.off(br.bx0 + bc, br.by0 + brow);
+        const std::uint32_t n_bin =
+            hist.on(br.bx0 + bc, br.by0 + brow) + hist.off(br.bx0 + bc, br.by0 + brow);
+        cl.events += n_bin;
+        cl.sum_x += n_bin * ((br.bx0 + bc + 0.5) * hist.bin_px());
+        cl.sum_y += n_bin * ((br.by0 + brow + 0.5) * hist.bin_px());
         cl.c0 = std::min(cl.c0, bc);
         cl.c1 = std::max(cl.c1, bc);
         cl.r0 = std::min(cl.r0, brow);
@@ -341,7 +347,13 @@ StructureResult StructureExtractor::extract(const Box& box, const MicroMotionHis
     e.major_px = a;
     e.minor_px = b;
     e.angle_deg = angle;
-    e.centre = {static_cast<double>(rr.center.x), static_cast<double>(rr.center.y)};
+    e.fit_centre = {static_cast<double>(rr.center.x), static_cast<double>(rr.center.y)};
+    // The symmetry test's point is the cluster's centroid, not the fit's centre: for two discs
+    // merged side by side the outline's longest chain may trace one disc only (the waist hides
+    // part of it), and the fit sits on that disc, while the centroid is the pair's midpoint,
+    // which a point-symmetric layout mirrors like a hub.
+    e.centre = cl.events > 0 ? Eigen::Vector2d(cl.sum_x / cl.events, cl.sum_y / cl.events)
+                             : e.fit_centre;
     e.bins = cl.bins;
     e.events = cl.events;
     if (!(e.minor_px >= params_.min_axis_px) || !std::isfinite(e.major_px)) continue;
@@ -350,7 +362,21 @@ StructureResult StructureExtractor::extract(const Box& box, const MicroMotionHis
   std::stable_sort(
       out.ellipses.begin(), out.ellipses.end(),
       [](const RotorEllipse& x, const RotorEllipse& y) { return x.events > y.events; });
-  out.symmetry = score_symmetry(out.ellipses, box.centre(), params_);
+  // A box the image border cuts holds the drone's part on one side of the border: along that
+  // axis the box centre and the cut discs' centroids both shift inwards, so the symmetry is
+  // tested along the other axis only (the centres projected onto it).
+  const bool cut_x = box.x < 1.0 || box.x + box.w > width - 1.0;
+  const bool cut_y = box.y < 1.0 || box.y + box.h > height - 1.0;
+  if (!cut_x && !cut_y) {
+    out.symmetry = score_symmetry(out.ellipses, box.centre(), params_);
+  } else {
+    s.projected.assign(out.ellipses.begin(), out.ellipses.end());
+    for (RotorEllipse& e : s.projected) {
+      if (cut_x) e.centre.x() = box.cx();
+      if (cut_y) e.centre.y() = box.cy();
+    }
+    out.symmetry = score_symmetry(s.projected, box.centre(), params_);
+  }
   return out;
 }
 

@@ -10,12 +10,14 @@
 /// about two or three axes, hence point-symmetric about the drone centre with every hub at the same
 /// distance from it; the score tests exactly that about the box centre:
 ///   pairing   P  = mean_i max_j exp(-(|c_j - (2c - c_i)| / (mirror_sigma rbar))^2) A_ij
-///             (c_i ellipse centres, c the box centre, rbar the mean |c_i - c|,
+///             (c_i the clusters' centroids, c the box centre, rbar the mean |c_i - c|,
 ///              A_ij = min/max ratio of the major axes times that of the minor axes)
 ///   distances Dc = exp(-(std|c_i - c| / (radius_sigma rbar))^2)
 ///   layout k  S_k = P Dc m/k over the m = min(N, k) clusters with most events,
 /// and the symmetry score is the best S_k over the rotor counts k (and, with accept_merged_pairs,
-/// S = P Dc for exactly two clusters: discs merged side by side).
+/// S = P Dc for exactly two clusters: discs merged side by side). For a box the image border cuts
+/// the test runs along the uncut axis only (the centres projected onto it): along the cut one the
+/// box centre and the cut discs' centroids both shift towards the part in view.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -32,7 +34,11 @@ namespace mmeloc::tracker {
 
 /// One fitted rotor ellipse.
 struct RotorEllipse {
-  Eigen::Vector2d centre{0.0, 0.0};  ///< [px] image of E
+  /// [px] image of E: the centroid of the cluster's propeller bins weighted by their events (a
+  /// disc's hub; the midpoint of two discs merged into one cluster), the point the symmetry test
+  /// mirrors
+  Eigen::Vector2d centre{0.0, 0.0};
+  Eigen::Vector2d fit_centre{0.0, 0.0};  ///< [px] the fitted ellipse's centre
   double major_px = 0.0;             ///< [px] full length of the major axis
   double minor_px = 0.0;             ///< [px] full length of the minor axis
   double angle_deg = 0.0;    ///< [deg] direction of the major axis from image x towards y, [0, 180)
