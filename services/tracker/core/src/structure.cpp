@@ -362,20 +362,22 @@ StructureResult StructureExtractor::extract(const Box& box, const MicroMotionHis
   std::stable_sort(
       out.ellipses.begin(), out.ellipses.end(),
       [](const RotorEllipse& x, const RotorEllipse& y) { return x.events > y.events; });
-  // A box the image border cuts holds the drone's part on one side of the border: along that
-  // axis the box centre and the cut discs' centroids both shift inwards, so the symmetry is
-  // tested along the other axis only (the centres projected onto it).
+  out.symmetry = score_symmetry(out.ellipses, box.centre(), params_);
+  // A box at the image border may hold only the drone's part on one side of it: along that axis
+  // the box centre and the cut discs' centroids both shift inwards, so the layout is also tested
+  // along the other axis alone (the centres projected onto it), and the better of the two holds.
+  // A box that merely touches the border keeps its full test (pairs stacked across the border
+  // collapse onto one point in the projection and score nothing there).
   const bool cut_x = box.x < 1.0 || box.x + box.w > width - 1.0;
   const bool cut_y = box.y < 1.0 || box.y + box.h > height - 1.0;
-  if (!cut_x && !cut_y) {
-    out.symmetry = score_symmetry(out.ellipses, box.centre(), params_);
-  } else {
+  if (cut_x || cut_y) {
     s.projected.assign(out.ellipses.begin(), out.ellipses.end());
     for (RotorEllipse& e : s.projected) {
       if (cut_x) e.centre.x() = box.cx();
       if (cut_y) e.centre.y() = box.cy();
     }
-    out.symmetry = score_symmetry(s.projected, box.centre(), params_);
+    const SymmetryScore along = score_symmetry(s.projected, box.centre(), params_);
+    if (along.score > out.symmetry.score) out.symmetry = along;
   }
   return out;
 }

@@ -15,9 +15,10 @@
 ///   distances Dc = exp(-(std|c_i - c| / (radius_sigma rbar))^2)
 ///   layout k  S_k = P Dc m/k over the m = min(N, k) clusters with most events,
 /// and the symmetry score is the best S_k over the rotor counts k (and, with accept_merged_pairs,
-/// S = P Dc for exactly two clusters: discs merged side by side). For a box the image border cuts
-/// the test runs along the uncut axis only (the centres projected onto it): along the cut one the
-/// box centre and the cut discs' centroids both shift towards the part in view.
+/// S = P Dc for exactly two clusters: discs merged side by side). For a box at the image border
+/// the layout is also scored along the uncut axis alone (the centres projected onto it; along the
+/// cut one the box centre and the cut discs' centroids both shift towards the part in view), and
+/// the better score holds.
 
 #include <Eigen/Core>
 #include <cstdint>
