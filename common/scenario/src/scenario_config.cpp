@@ -274,6 +274,13 @@ Scene parse_scene(const Reader& r, Eigen::Vector2d& room_half) {
     s.ceiling_mesh = m;
   }
 
+  if (const auto rain = r.optional_section("rain")) {
+    if (s.environment != Environment::kOutdoor) r.fail("rain", "rain needs an outdoor scene");
+    Rain rn;
+    rn.rate_mm_per_h = rain->required<double>("rate_mm_per_h", {0.1, 200.0}, "mm/h");
+    s.rain = rn;
+  }
+
   for (const Reader& b : r.optional_sections("boxes")) {
     Box box;
     box.name = b.required<std::string>("name");

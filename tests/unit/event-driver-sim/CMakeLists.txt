@@ -7,6 +7,7 @@ mmeloc_add_unit_test(NAME test_event_sim
     test_geometry.cpp
     test_params.cpp
     test_camera.cpp
+    test_rain.cpp
   LINK mmeloc::event_sim ${MMELOC_OPENCV_IMGPROC_LIB} ${MMELOC_OPENCV_CORE_LIB}
   TIMEOUT 120)
 target_include_directories(test_event_sim SYSTEM PRIVATE ${MMELOC_OPENCV_INCLUDE_DIR})

@@ -97,6 +97,13 @@ TEST(ScenarioConfigFiles, GivenEachCaseWhenLoadedThenItDiffersFromTheDefaultAsDo
   EXPECT_TRUE(std::holds_alternative<DescentConfig>(load("descent_landing").trajectory.shape));
   EXPECT_TRUE(std::holds_alternative<SquareSpiralConfig>(load("square_spiral").trajectory.shape));
   {
+    const ScenarioConfig wet = load("rain");
+    EXPECT_EQ(wet.scene.environment, Environment::kOutdoor);
+    ASSERT_TRUE(wet.scene.rain.has_value());
+    EXPECT_DOUBLE_EQ(wet.scene.rain->rate_mm_per_h, 4.0);
+    EXPECT_FALSE(outdoor.scene.rain.has_value());
+  }
+  {
     // the far approach starts beyond the radar's 10 m and ends at 2 m, outdoors
     const ScenarioConfig far = load("approach_far");
     EXPECT_EQ(far.scene.environment, Environment::kOutdoor);
@@ -229,6 +236,17 @@ TEST(ScenarioConfigErrors, GivenAScoredSpanPastTheEndWhenLoadedThenItsKeyIsNamed
   const std::string msg = error_of(text);
   EXPECT_NE(msg.find("'scored_span.seconds'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("after the scenario"), std::string::npos) << msg;
+}
+
+TEST(ScenarioConfigErrors, GivenRainIndoorsOrWithoutARateWhenLoadedThenTheErrorNamesRain) {
+  const std::string indoors = error_of(edited_default(
+      {{"  ceiling_mesh:\n", "  rain:\n    rate_mm_per_h: 4.0\n  ceiling_mesh:\n"}}));
+  EXPECT_NE(indoors.find("'scene.rain'"), std::string::npos) << indoors;
+  EXPECT_NE(indoors.find("outdoor"), std::string::npos) << indoors;
+  std::string text = test::read_text(scenario_path("rain"));
+  text.replace(text.find("rate_mm_per_h: 4.0"), 18, "rate_mm_per_h: -1.0");
+  const std::string rate = error_of(text);
+  EXPECT_NE(rate.find("rate_mm_per_h"), std::string::npos) << rate;
 }
 
 TEST(ScenarioConfigErrors, GivenMissingFileWhenLoadedThenConfigErrorIsThrown) {

@@ -14,6 +14,7 @@ mmeloc_add_library(NAME event_sim
     src/sim_geometry.cpp
     src/sim_params.cpp
     src/sim_pixel.cpp
+    src/sim_rain.cpp
   PUBLIC_LINK mmeloc::event_codec mmeloc::scenario mmeloc::geometry mmeloc::config Eigen3::Eigen
   PRIVATE_LINK ${MMELOC_OPENCV_CORE_LIB})
 target_include_directories(mmeloc_event_sim SYSTEM PRIVATE ${MMELOC_OPENCV_INCLUDE_DIR})

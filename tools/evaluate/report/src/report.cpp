@@ -263,7 +263,8 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
                     {"weak (50 lx)", "illumination_weak", 0.103, {}, {}, {}},
                     {"normal (400 lx)", "indoor_default", 0.083, {}, {}, {}},
                     {"light (1000 lx)", "illumination_light", {}, {}, {}, {}},
-                    {"outdoor", "outdoor_default", 0.135, {}, {}, {}}},
+                    {"outdoor", "outdoor_default", 0.135, {}, {}, {}},
+                    {"rain (4 mm/h, 5000 lx)", "rain", {}, {}, {}, {}}},
                    "Paper (weak light): mmE-Loc's maximum error 0.27 m.");
   robustness_table(s, runs, "Fig. 18: impact of background motion",
                    {{"static", "indoor_default", 0.083, {}, {}, {}},
@@ -290,7 +291,9 @@ std::string results_markdown(const std::vector<RunResult>& runs, const ReportSet
                    {{"descent (4 s in view)", "descent_landing", {}, {}, {}, {}},
                     {"touchdown, 5 m to rest on the pad (17 s)", "touchdown", {}, {}, {}, {}},
                     {"all distractors", "distractors_all", {}, {}, {}, {}},
+                    {"far approach, 12 m to 2 m", "approach_far", {}, {}, {}, {}},
                     {"two drones", "multi_drone", {}, {}, {}, {}},
+                    {"two drones, both in view", "multi_drone_in_view", {}, {}, {}, {}},
                     {"square spiral (case study, scaled)", "square_spiral", {}, {}, {}, {}}},
                    "");
 

@@ -49,12 +49,19 @@ struct CeilingMesh {
   double radar_reflectivity = 0.3;          ///< [0..1]
 };
 
+/// Rain falling over an outdoor pad: drops of the Marshall-Palmer size distribution for this
+/// rate, at their terminal speeds (the event camera's model: services/event-driver/README.md).
+struct Rain {
+  double rate_mm_per_h = 2.0;  ///< [mm/h] rain rate R (light 1-2.5, moderate 2.5-7.5, heavy above)
+};
+
 struct Scene {
   Environment environment = Environment::kIndoor;
   double illuminance_lux = 400.0;  ///< [lx] ambient illuminance at the drone (weak 50, normal 400)
   std::vector<Plane> planes;       ///< ground first, then walls and ceiling (indoor)
   std::vector<Box> boxes;
   std::optional<CeilingMesh> ceiling_mesh;
+  std::optional<Rain> rain;  ///< outdoors only
 
   /// [m] height of the lowest overhead obstacle (mesh or ceiling); infinity outdoors.
   double overhead_limit_m() const;

@@ -226,6 +226,7 @@ void SimStats::add(std::span<const Event> events, std::span<const EventLabel> la
         break;
       case EventSource::kNoise:
       case EventSource::kHotPixel:
+      case EventSource::kRain:
         c = static_cast<int>(PolarityClass::kNoise);
         break;
       case EventSource::kOtherDrone:

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "mmeloc/event_driver/sim_geometry.hpp"
+#include "mmeloc/event_driver/sim_rain.hpp"
 #include "sim_random.hpp"
 
 namespace mmeloc::event_driver::sim {
@@ -411,6 +412,8 @@ struct EventCameraSimulator::Impl {
   Eigen::Vector3f occ_n_E = Eigen::Vector3f::Zero();
   float occ_off_a = 0.0f, occ_off_b = 0.0f;
   std::vector<Shape> shapes;  // scratch
+  std::optional<RainModel> rain;  // the scene's rain, laid over the rendered events
+  std::vector<RainEvent> rain_events;
 };
 
 EventCameraSimulator::Impl::Impl(SnapshotFunction fn, scenario::Scene sc,
@@ -445,6 +448,13 @@ EventCameraSimulator::Impl::Impl(SnapshotFunction fn, scenario::Scene sc,
   key_shot = detail::stream_key(seed, "camera.shot_noise");
   key_ba = detail::stream_key(seed, "camera.background_activity");
   key_hot = detail::stream_key(seed, "camera.hot_pixels.events");
+  if (scene.rain) {
+    // A drop shows the ground below it against the sky behind it.
+    const double sky = p.radiometry.sky_luminance_factor * scene_lux;
+    const double contrast = std::clamp(1.0 - under_lux / std::max(sky, 1e-9), 1e-3, 1.0);
+    rain.emplace(*scene.rain, calib.camera, contrast, p.pixel.contrast_off,
+                 detail::stream_key(seed, "camera.rain"));
+  }
   init_tables();
 }
 
@@ -1115,6 +1125,12 @@ void EventCameraSimulator::Impl::add_noise(double ta, double tb) {
                              static_cast<std::uint8_t>(on ? 1 : 0), noise_label});
     }
   }
+  if (rain) {
+    rain_events.clear();
+    rain->step(ta, tb, rain_events);
+    const std::uint32_t rain_label = pack_label(EventSource::kRain, kNoRotor, -1);
+    for (const RainEvent& e : rain_events) step_events.push_back({e.t_us, e.x, e.y, e.p, rain_label});
+  }
   const std::uint32_t hot_label = pack_label(EventSource::kHotPixel, kNoRotor, -1);
   for (std::size_t h = 0; h < hot.size(); ++h) {
     const double rate = hot[h].second * 1e-6;
@@ -1373,6 +1389,8 @@ std::string_view to_string(EventSource source) {
       return "distractor";
     case EventSource::kOtherDrone:
       return "other_drone";
+    case EventSource::kRain:
+      return "rain";
   }
   return "?";
 }

@@ -17,10 +17,11 @@ enum class EventSource : std::uint8_t {
   kPropeller = 3,   ///< a blade of the target drone's rotor `rotor`
   kDistractor = 4,  ///< ball, bird, blinking light or shadow `id`
   kOtherDrone = 5,  ///< another drone `id` (body, or rotor `rotor` if it was a blade)
+  kRain = 6,        ///< a raindrop falling through the view (the scene's rain)
 };
-inline constexpr int kEventSourceCount = 6;
+inline constexpr int kEventSourceCount = 7;
 
-/// "noise", "hot_pixel", "drone_body", "propeller", "distractor", "other_drone".
+/// "noise", "hot_pixel", "drone_body", "propeller", "distractor", "other_drone", "rain".
 std::string_view to_string(EventSource source);
 
 inline constexpr std::uint8_t kNoRotor = 0xFF;
