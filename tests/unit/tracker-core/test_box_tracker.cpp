@@ -222,6 +222,26 @@ TEST(BoxCoverage, GivenWholeClippedAndShrunkBoxesThenTheCentreVarianceIsHalfTheM
   EXPECT_TRUE(filled.clipped_y);
   EXPECT_DOUBLE_EQ(filled.extra_var_px2.y(), 140.0 * 140.0);
   EXPECT_DOUBLE_EQ(filled.extra_var_px2.x(), 0.0);
+  EXPECT_DOUBLE_EQ(filled.centre_px.y(), 360.0);  // cut on both sides: which side is unknown
   // the right border
   EXPECT_TRUE(box_coverage(Box{1180, 300, 100, 50}, 1280, 720, std::nullopt).clipped_x);
+}
+
+TEST(BoxCoverage, GivenABoxCutByOneBorderAndTheDronesSizeThenItsCentreIsHalfTheSizeFromTheInnerEdge) {
+  using mmeloc::tracker::box_coverage;
+  // 300 px of a drone 400 px tall (spread 20 px) in view below the top border: its lower edge is
+  // the box's, at y = 300, so its centre is at 300 - 200 = 100, uncertain by half the spread
+  const auto top = box_coverage(Box{500, 0, 200, 300}, 1280, 720, Eigen::Vector2d(200, 400),
+                                Eigen::Vector2d(10, 20));
+  EXPECT_TRUE(top.clipped_y);
+  EXPECT_DOUBLE_EQ(top.centre_px.y(), 100.0);
+  EXPECT_DOUBLE_EQ(top.extra_var_px2.y(), 10.0 * 10.0);
+  EXPECT_DOUBLE_EQ(top.centre_px.x(), 600.0);  // whole along x
+  EXPECT_DOUBLE_EQ(top.extra_var_px2.x(), 0.0);
+  // the same at the right border: 80 px in view of a 200 px wide drone starting at x = 1200
+  const auto right = box_coverage(Box{1200, 300, 80, 100}, 1280, 720, Eigen::Vector2d(200, 100),
+                                  Eigen::Vector2d(8, 4));
+  EXPECT_DOUBLE_EQ(right.centre_px.x(), 1300.0);
+  EXPECT_DOUBLE_EQ(right.extra_var_px2.x(), 4.0 * 4.0);
+  EXPECT_DOUBLE_EQ(right.centre_px.y(), 350.0);
 }

@@ -729,17 +729,35 @@ void Cct::describe_coverage(DroneMeasurement& m, const Box& box,
   }
   const geometry::CameraIntrinsics& K = camera_.intrinsics();
   std::optional<Eigen::Vector2d> expected_px;
+  Eigen::Vector2d expected_sd_px = Eigen::Vector2d::Zero();
   if (extent_m_ && depth_m && *depth_m > 0.0) {
     expected_px = Eigen::Vector2d(extent_m_->x() * K.fx, extent_m_->y() * K.fy) / *depth_m;
+    expected_sd_px = Eigen::Vector2d(std::sqrt(extent_var_m2_.x()) * K.fx,
+                                     std::sqrt(extent_var_m2_.y()) * K.fy) / *depth_m;
   }
-  const BoxCoverage c = box_coverage(box, width_, height_, expected_px);
+  const BoxCoverage c = box_coverage(box, width_, height_, expected_px, expected_sd_px);
   m.box_centre_var_px2 = c.extra_var_px2;
   if (c.clipped_x || c.clipped_y) m.flags |= flags::kBoxClipped;
+  if (c.centre_px != box.centre()) {
+    // The border cut the drone: its centre is where the whole box would have it.
+    m.box_cx = static_cast<float>(c.centre_px.x());
+    m.box_cy = static_cast<float>(c.centre_px.y());
+    m.ray_E = camera_.back_project(c.centre_px);
+    if ((m.flags & flags::kRadarValid) != 0) m.p_E = m.ray_E * m.ray_E.dot(m.radar_point_E);
+  }
   // The drone's metric extent, from whole boxes at the radar's depth (apparent size ~ 1 / depth);
-  // averaged over ~10 measurements, as a box's size jitters by its sparse edge events.
+  // averaged over ~10 measurements, as a box's size jitters by its sparse edge events, and that
+  // jitter's spread likewise.
   if (!c.clipped_x && !c.clipped_y && depth_m && *depth_m > 0.0) {
     const Eigen::Vector2d e(box.w * *depth_m / K.fx, box.h * *depth_m / K.fy);
-    extent_m_ = extent_m_ ? Eigen::Vector2d(0.9 * *extent_m_ + 0.1 * e) : e;
+    if (extent_m_) {
+      const Eigen::Vector2d d = e - *extent_m_;
+      extent_var_m2_ = 0.9 * extent_var_m2_ + 0.1 * d.cwiseProduct(d);
+      extent_m_ = Eigen::Vector2d(0.9 * *extent_m_ + 0.1 * e);
+    } else {
+      extent_m_ = e;
+      extent_var_m2_.setZero();
+    }
   }
   // The drone's nearest parts lie half its extent nearer than its centre.
   if (depth_m && extent_m_ &&

@@ -38,19 +38,28 @@ std::string_view to_string(TrackState s) {
 }
 
 BoxCoverage box_coverage(const Box& box, int width, int height,
-                         const std::optional<Eigen::Vector2d>& expected_px) {
+                         const std::optional<Eigen::Vector2d>& expected_px,
+                         const Eigen::Vector2d& expected_sd_px) {
   // A box within a pixel of the border holds the border pixels: the drone may go on beyond.
   constexpr double kBorderPx = 1.0;
   BoxCoverage c;
-  c.clipped_x = box.x <= kBorderPx || box.x + box.w >= width - kBorderPx;
-  c.clipped_y = box.y <= kBorderPx || box.y + box.h >= height - kBorderPx;
-  const double seen[2] = {box.w, box.h};
-  const bool clipped[2] = {c.clipped_x, c.clipped_y};
+  c.centre_px = box.centre();
+  const double lo[2] = {box.x, box.y}, seen[2] = {box.w, box.h};
+  const double size[2] = {static_cast<double>(width), static_cast<double>(height)};
   for (int a = 0; a < 2; ++a) {
+    const bool at_low = lo[a] <= kBorderPx, at_high = lo[a] + seen[a] >= size[a] - kBorderPx;
+    (a == 0 ? c.clipped_x : c.clipped_y) = at_low || at_high;
     double missing = 0.0;
     if (expected_px) {
       missing = std::max(0.0, (*expected_px)[a] - seen[a]);
-    } else if (clipped[a]) {
+      if (missing > 0.0 && at_low != at_high) {
+        // One border cut the drone: its centre is half its size in from the inner edge.
+        const double half = 0.5 * (*expected_px)[a];
+        c.centre_px[a] = at_low ? lo[a] + seen[a] - half : lo[a] + half;
+        c.extra_var_px2[a] = 0.25 * expected_sd_px[a] * expected_sd_px[a];
+        continue;
+      }
+    } else if (at_low || at_high) {
       missing = seen[a];
     }
     c.extra_var_px2[a] = 0.25 * missing * missing;

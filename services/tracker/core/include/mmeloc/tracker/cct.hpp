@@ -205,6 +205,7 @@ class Cct {
   std::optional<std::pair<Eigen::Vector3d, std::int64_t>> last_fix_;
   // The landing drone's metric extent (width, height across the optical axis) and its track.
   std::optional<Eigen::Vector2d> extent_m_;
+  Eigen::Vector2d extent_var_m2_ = Eigen::Vector2d::Zero();  ///< [m^2] its spread, per axis
   std::uint32_t extent_track_id_ = 0;
   // The drone's last box shown by its event cues and its range then: the size an event track
   // lined up with its radar target must have (scaled by the range) to be taken for it.

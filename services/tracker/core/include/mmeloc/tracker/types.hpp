@@ -48,18 +48,24 @@ Box bounding_box(const Box& a, const Box& b);
 
 /// What a box misses of the drone it shows, per image axis.
 struct BoxCoverage {
-  /// [px^2] variance of the box centre's offset from the drone's centre that the missing part
-  /// leaves: ((expected - seen) / 2)^2, the centre being off by up to half the missing size
-  /// (all of it on one side); where the box is clipped and no size is expected, the drone may
-  /// extend as far again beyond the border: (seen / 2)^2.
+  /// [px] the drone's centre as the box shows it: the box centre, except along an axis where the
+  /// box reaches one image border only and the drone's size is expected: there the drone's far
+  /// edge is the box's inner one, so its centre lies half the expected size from it.
+  Eigen::Vector2d centre_px{0.0, 0.0};
+  /// [px^2] variance of centre_px's offset from the drone's centre that the missing part leaves:
+  /// ((expected - seen) / 2)^2, the centre being off by up to half the missing size (all of it
+  /// on one side, which is unknown unless the border cut it); where the box is clipped and no
+  /// size is expected, the drone may extend as far again beyond the border: (seen / 2)^2; where
+  /// the centre was placed from the inner edge, half the expected size's spread, squared.
   Eigen::Vector2d extra_var_px2{0.0, 0.0};
   bool clipped_x = false;  ///< the box reaches the left or right image border
   bool clipped_y = false;  ///< the box reaches the top or bottom image border
 };
 /// `expected_px`: the drone's box size where known (its metric extent at the current depth),
-/// or nullopt; `width` x `height` the image.
+/// or nullopt, with its standard deviation `expected_sd_px`; `width` x `height` the image.
 BoxCoverage box_coverage(const Box& box, int width, int height,
-                         const std::optional<Eigen::Vector2d>& expected_px);
+                         const std::optional<Eigen::Vector2d>& expected_px,
+                         const Eigen::Vector2d& expected_sd_px = Eigen::Vector2d::Zero());
 
 /// One object proposal of the grid detection (§4.1.2): a cluster of connected active cells.
 struct Proposal {
