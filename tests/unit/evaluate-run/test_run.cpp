@@ -208,6 +208,24 @@ TEST(EvaluateRunEndToEnd, GivenTheFarPassThenMmeLocLocatesTheDroneWithin8Centime
   EXPECT_GT(m->updates_per_s, 900.0);
 }
 
+// Moderate rain (4 mm/h, 3.6 Mev/s of drops streaking across the image beside the drone's own
+// events): 2 s in view, mmE-Loc within the 0.08 m robustness goal, acquired within 0.4 s and
+// then located at the tracker's full rate.
+TEST(EvaluateRunEndToEnd, GivenModerateRainThenMmeLocLocatesTheDroneWithin8Centimetres) {
+  ev::RunOptions o;
+  o.scenario_file = "config/scenarios/rain.yaml";
+  o.seconds = 2.0;
+  o.in_view_margin_px = 50.0;
+  o.methods = {"mmeloc"};
+  o.cct_stats = false;
+  const ev::RunResult r = ev::run(o);
+  ASSERT_TRUE(r.in_view);
+  const ev::MethodResult* m = r.find("mmeloc");
+  ASSERT_NE(m, nullptr);
+  EXPECT_LE(m->error.mean, 0.08);
+  EXPECT_GT(m->updates_per_s, 800.0);
+}
+
 // The two baselines added for Figs. 13 and 23 on a second of the indoor default with the drone in
 // view: EventDodge-D (a second simulated camera, triangulated) and GAJO without CCT locate the
 // drone, and a method's results do not depend on which other methods run beside it (each has its

@@ -265,6 +265,18 @@ TEST(TrackerEval, GivenADroneSeenAsTwoRotorBandsThenTheBoxCoversTheWholeAirframe
   expect_one_landing_id(r);
 }
 
+// GIVEN a Mini 3 Pro in bright light (1000 lx), whose discs' events reach the full blade span so
+//       that each rotor pair is one propeller-bin cluster, near the image's right edge (10.6 s)
+// THEN the events alone show it a drone within 0.3 s, before the radar target's 0.5 s
+//      confirmation could (the symmetry test mirrors the clusters' centroids, the pairs' midpoints)
+TEST(TrackerEval, GivenRotorPairsMergedInBrightLightThenTheDroneIsFoundFromItsEvents) {
+  const te::EvalResult r = run("illumination_light", 1.0, 10.61);
+  ASSERT_GE(r.first_measurement_s, 0.0);
+  EXPECT_LT(r.first_measurement_s, 0.3);
+  EXPECT_EQ(r.measurements_radar_acquired, 0u);
+  EXPECT_GE(r.tracked_fraction(), 0.95);
+}
+
 // GIVEN large airframes on the indoor default trajectory: the 0.6 m Holybro X500 and the 1.35 m
 //       eight-rotor S1000 (a 480 px box at 3 m whose cone holds the ceiling mesh and walls)
 // THEN events and radar points identified at >= 90 % recall and precision, tracked throughout
