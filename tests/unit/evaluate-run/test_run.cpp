@@ -192,38 +192,38 @@ TEST(EvaluateRunEndToEnd, GivenTheIndoorDefaultThenMmeLocLocatesTheDroneAndRepea
 // zero-Doppler bin with the hall's walls at its range, which used to hide it from the radar
 // (precision 0.4 %, mmE-Loc 1.41 m). The moving-target pass finds it: 2 s in view, mmE-Loc at most
 // the 0.08 m robustness goal, at the tracker's full rate.
-TEST(EvaluateRunEndToEnd, GivenTheFarPassThenMmeLocLocatesTheDroneWithin8Centimetres) {
+namespace {
+// mmE-Loc alone on the first 2 s of `scenario` with the drone in view.
+ev::MethodResult mmeloc_in_view(const std::string& scenario) {
   ev::RunOptions o;
-  o.scenario_file = "config/scenarios/distance_far.yaml";
+  o.scenario_file = "config/scenarios/" + scenario + ".yaml";
   o.seconds = 2.0;
   o.in_view_margin_px = 50.0;
   o.methods = {"mmeloc"};
   o.cct_stats = false;
   const ev::RunResult r = ev::run(o);
-  ASSERT_TRUE(r.in_view);
+  EXPECT_TRUE(r.in_view) << scenario;
   const ev::MethodResult* m = r.find("mmeloc");
-  ASSERT_NE(m, nullptr);
-  EXPECT_LE(m->error.mean, 0.08);
-  EXPECT_LE(m->error.p90, 0.15);
-  EXPECT_GT(m->updates_per_s, 900.0);
+  return m != nullptr ? *m : ev::MethodResult{};
+}
+}  // namespace
+
+TEST(EvaluateRunEndToEnd, GivenTheFarPassThenMmeLocLocatesTheDroneWithin8Centimetres) {
+  const ev::MethodResult m = mmeloc_in_view("distance_far");
+  ASSERT_GT(m.scored, 0u);
+  EXPECT_LE(m.error.mean, 0.08);
+  EXPECT_LE(m.error.p90, 0.15);
+  EXPECT_GT(m.updates_per_s, 900.0);
 }
 
 // Moderate rain (4 mm/h, 3.6 Mev/s of drops streaking across the image beside the drone's own
 // events): 2 s in view, mmE-Loc within the 0.08 m robustness goal, acquired within 0.4 s and
 // then located at the tracker's full rate.
 TEST(EvaluateRunEndToEnd, GivenModerateRainThenMmeLocLocatesTheDroneWithin8Centimetres) {
-  ev::RunOptions o;
-  o.scenario_file = "config/scenarios/rain.yaml";
-  o.seconds = 2.0;
-  o.in_view_margin_px = 50.0;
-  o.methods = {"mmeloc"};
-  o.cct_stats = false;
-  const ev::RunResult r = ev::run(o);
-  ASSERT_TRUE(r.in_view);
-  const ev::MethodResult* m = r.find("mmeloc");
-  ASSERT_NE(m, nullptr);
-  EXPECT_LE(m->error.mean, 0.08);
-  EXPECT_GT(m->updates_per_s, 800.0);
+  const ev::MethodResult m = mmeloc_in_view("rain");
+  ASSERT_GT(m.scored, 0u);
+  EXPECT_LE(m.error.mean, 0.08);
+  EXPECT_GT(m.updates_per_s, 800.0);
 }
 
 // The two baselines added for Figs. 13 and 23 on a second of the indoor default with the drone in

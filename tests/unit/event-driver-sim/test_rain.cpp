@@ -10,20 +10,16 @@
 #include <utility>
 
 #include "mmeloc/event_driver/sim_rain.hpp"
+#include "mmeloc/geometry/calibration.hpp"
 
 using mmeloc::event_driver::sim::RainEvent;
 using mmeloc::event_driver::sim::RainModel;
 
 namespace {
 
+// The pad's EVK4 as calibrated: 1280 x 720, fx = fy = 1471.9 px, principal point at the centre.
 mmeloc::geometry::CameraIntrinsics evk4() {
-  mmeloc::geometry::CameraIntrinsics k;
-  k.width = 1280;
-  k.height = 720;
-  k.fx = k.fy = 1471.9;
-  k.cx = 640.0;
-  k.cy = 360.0;
-  return k;
+  return mmeloc::geometry::load_calibration("config/calibration/pad_default.yaml").camera;
 }
 
 mmeloc::scenario::Rain rain(double rate) {
