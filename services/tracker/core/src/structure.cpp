@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>  // cv::fitEllipseDirect
 
@@ -368,13 +369,12 @@ StructureResult StructureExtractor::extract(const Box& box, const MicroMotionHis
   // along the other axis alone (the centres projected onto it), and the better of the two holds.
   // A box that merely touches the border keeps its full test (pairs stacked across the border
   // collapse onto one point in the projection and score nothing there).
-  const bool cut_x = box.x < 1.0 || box.x + box.w > width - 1.0;
-  const bool cut_y = box.y < 1.0 || box.y + box.h > height - 1.0;
-  if (cut_x || cut_y) {
+  const BoxCoverage border = box_coverage(box, width, height, std::nullopt);
+  if (border.clipped_x || border.clipped_y) {
     s.projected.assign(out.ellipses.begin(), out.ellipses.end());
     for (RotorEllipse& e : s.projected) {
-      if (cut_x) e.centre.x() = box.cx();
-      if (cut_y) e.centre.y() = box.cy();
+      if (border.clipped_x) e.centre.x() = box.cx();
+      if (border.clipped_y) e.centre.y() = box.cy();
     }
     const SymmetryScore along = score_symmetry(s.projected, box.centre(), params_);
     if (along.score > out.symmetry.score) out.symmetry = along;
